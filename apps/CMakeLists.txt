@@ -1,0 +1,7 @@
+# The aeroworks executable: one source file per subcommand, registered in main.cpp.
+add_executable(aeroworks main.cpp)
+target_link_libraries(aeroworks PRIVATE
+  aeroworks::aircraft aeroworks::cueing aeroworks::platform aeroworks::comms
+  CLI11::CLI11 fmt::fmt)
+target_include_directories(aeroworks PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/generated")
+aw_target_warnings(aeroworks)

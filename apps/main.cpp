@@ -1,0 +1,29 @@
+// aeroworks: the simulator, its tools and its DDS peers behind one command.
+#include <fmt/core.h>
+#include <CLI/CLI.hpp>
+
+#include <exception>
+
+#include "aw/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "AeroWorks: a 6DOF flight simulator that drives a Stewart motion platform through a "
+      "classical washout, and shares its state over DDS."};
+  app.set_version_flag("--version", fmt::format("aeroworks {}", aw::version));
+  app.require_subcommand(0, 1);
+  int exit_code = 0;
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "aeroworks: error: {}\n", e.what());
+    return 1;
+  }
+  if (app.get_subcommands().empty()) {
+    fmt::print("{}", app.help());
+  }
+  return exit_code;
+}

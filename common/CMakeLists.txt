@@ -1,0 +1,3 @@
+aw_add_library(common
+  SOURCES yaml_reader.cpp units.cpp
+  DEPS yaml-cpp::yaml-cpp)

@@ -1,0 +1,11 @@
+# Benchmark programs (Google Benchmark). Built with the release preset, never run by CTest:
+# run them by hand and quote their output.
+function(aw_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark ${ARG_DEPS})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}")
+  aw_target_warnings(${name})
+endfunction()
+
+aw_add_benchmark(bench_maestro SOURCES bench_maestro.cpp DEPS aeroworks::comms)

@@ -1,0 +1,3 @@
+aw_add_test_suite(comms
+  SOURCES test_maestro.cpp
+  DEPS aeroworks::comms)
