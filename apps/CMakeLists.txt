@@ -1,7 +1,10 @@
+# The application layer: everything that touches a clock, a file or a device on behalf of
+# the user. aeroworks_app holds the pieces the subcommands share, so tests can link them.
+aw_add_library(app
+  SOURCES scenario.cpp frame_pacer.cpp
+  DEPS aeroworks::aircraft aeroworks::cueing aeroworks::platform aeroworks::comms fmt::fmt)
+
 # The aeroworks executable: one source file per subcommand, registered in main.cpp.
 add_executable(aeroworks main.cpp)
-target_link_libraries(aeroworks PRIVATE
-  aeroworks::aircraft aeroworks::cueing aeroworks::platform aeroworks::comms
-  CLI11::CLI11 fmt::fmt)
-target_include_directories(aeroworks PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/generated")
+target_link_libraries(aeroworks PRIVATE aeroworks::app CLI11::CLI11 fmt::fmt)
 aw_target_warnings(aeroworks)

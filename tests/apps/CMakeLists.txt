@@ -6,3 +6,7 @@ set_tests_properties("apps: --version prints the project version" PROPERTIES
 add_test(NAME "apps: --help lists the program" COMMAND aeroworks --help)
 set_tests_properties("apps: --help lists the program" PROPERTIES
   PASS_REGULAR_EXPRESSION "AeroWorks")
+
+aw_add_test_suite(apps
+  SOURCES test_scenario.cpp test_frame_pacer.cpp
+  DEPS aeroworks::app)

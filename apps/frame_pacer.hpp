@@ -1,0 +1,53 @@
+// Real-time pacing of the simulation loop.
+//
+// The loop sleeps to absolute deadlines on CLOCK_MONOTONIC (clock_nanosleep with
+// TIMER_ABSTIME), so the period does not drift with the compute time of each frame. A
+// frame that finishes after its successor's deadline is an overrun: the missed periods are
+// skipped (the next deadline is the first one still in the future) and counted, rather than
+// run back to back to "catch up", which would replay stale inputs to the platform.
+// Wake-up jitter is the lateness of each wake-up against its deadline.
+#pragma once
+
+#include <cstdint>
+#include <ctime>
+#include <vector>
+
+namespace aw::apps {
+
+// Monotonic time in seconds.
+double monotonic_s();
+
+// Summary of a series of durations (seconds): percentiles by nearest rank.
+struct TimingSummary {
+  double p50_s = 0.0;
+  double p99_s = 0.0;
+  double max_s = 0.0;
+  double mean_s = 0.0;
+  std::size_t count = 0;
+};
+TimingSummary summarize(std::vector<double> samples_s);
+
+class FramePacer {
+ public:
+  explicit FramePacer(double rate_hz);
+
+  // Sleeps until the next frame's deadline (returns at once in fast mode) and returns the
+  // number of periods skipped since the previous call (0 when on time).
+  std::uint64_t wait_next();
+  // Fast mode: no sleeping, for batch runs; jitter and overruns are not measured.
+  void set_fast(bool fast) { fast_ = fast; }
+
+  double period_s() const { return static_cast<double>(period_ns_) * 1e-9; }
+  std::uint64_t overruns() const { return overruns_; }
+  const std::vector<double>& wakeup_jitter_s() const { return jitter_s_; }
+
+ private:
+  std::int64_t period_ns_;
+  std::int64_t next_ns_ = 0;  // absolute deadline of the next frame
+  bool started_ = false;
+  bool fast_ = false;
+  std::uint64_t overruns_ = 0;
+  std::vector<double> jitter_s_;
+};
+
+}  // namespace aw::apps

@@ -1,0 +1,103 @@
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "apps/scenario.hpp"
+
+using namespace aw::apps;
+
+namespace {
+
+// A folder holding the three files a scenario names (contents are not read here).
+std::filesystem::path scenario_folder() {
+  const auto dir = std::filesystem::temp_directory_path() / "aw_test_scenario";
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"plane.yaml", "washout.yaml", "platform.yaml"})
+    std::ofstream(dir / f) << "x: 1\n";
+  return dir;
+}
+
+Scenario parse(const std::string& extra) {
+  const std::string text =
+      "aircraft: plane.yaml\nwashout: washout.yaml\nplatform: platform.yaml\n"
+      "duration_s: 30\nrate_hz: 40\n"
+      "initial:\n  lat_deg: 49.15\n  lon_deg: 16.69\n  alt_m: 237\n"
+      "  euler_deg: [0, 0, 276]\n  velocity_ned_mps: [0, 0, 0]\n"
+      "  controls: {throttle: 0.8, brakes: 1}\n" +
+      extra;
+  return read_scenario(aw::YamlMap::load_string(text, "s.yaml"), scenario_folder());
+}
+
+std::string error_of(const std::string& extra) {
+  try {
+    (void)parse(extra);
+  } catch (const aw::YamlError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("paths resolve against the scenario's folder and initial controls hold") {
+  const Scenario s = parse("");
+  CHECK(s.aircraft == (scenario_folder() / "plane.yaml").lexically_normal());
+  const auto u = controls_at(s, 10.0);
+  CHECK(u.throttle == 0.8);
+  CHECK(u.brake_left == 1.0);
+  CHECK(u.brake_right == 1.0);
+}
+
+TEST_CASE("set, ramp, step, sine and doublet give their textbook shapes") {
+  const Scenario s = parse(
+      "inputs:\n"
+      "  - {t_s: 1, control: elevator, set: -0.2}\n"
+      "  - {t_s: 2, control: elevator, ramp: 0.2, duration_s: 4}\n"
+      "  - {t_s: 3, control: aileron, step: 0.5, duration_s: 1}\n"
+      "  - {t_s: 10, control: rudder, sine: 0.3, frequency_hz: 0.5, duration_s: 4}\n"
+      "  - {t_s: 20, control: aileron, doublet: 0.4, duration_s: 2}\n");
+  CHECK(controls_at(s, 0.5).elevator == 0.0);
+  CHECK(controls_at(s, 1.5).elevator == -0.2);
+  CHECK(controls_at(s, 4.0).elevator == doctest::Approx(0.0));  // half-way up the ramp
+  CHECK(controls_at(s, 7.0).elevator == doctest::Approx(0.2));
+  CHECK(controls_at(s, 3.5).aileron == 0.5);
+  CHECK(controls_at(s, 4.5).aileron == 0.0);
+  CHECK(controls_at(s, 10.5).rudder == doctest::Approx(0.3));  // quarter period of 2 s
+  CHECK(controls_at(s, 11.5).rudder == doctest::Approx(-0.3));
+  CHECK(controls_at(s, 14.5).rudder == 0.0);
+  CHECK(controls_at(s, 20.5).aileron == 0.4);
+  CHECK(controls_at(s, 21.5).aileron == -0.4);
+  CHECK(controls_at(s, 22.5).aileron == 0.0);
+}
+
+TEST_CASE("an additive input never drives a control beyond its range") {
+  const Scenario s = parse("inputs:\n  - {t_s: 1, control: throttle, step: 0.5}\n");
+  CHECK(controls_at(s, 2.0).throttle == 1.0);
+}
+
+TEST_CASE("releasing the brakes is an event and a control input at once") {
+  const Scenario s =
+      parse("events:\n  - {t_s: 5, event: release_brakes}\n  - {t_s: 8, event: pause}\n");
+  CHECK(controls_at(s, 4.9).brake_left == 1.0);
+  CHECK(controls_at(s, 5.0).brake_right == 0.0);
+  CHECK(events_between(s, 4.975, 5.0).size() == 1);
+  CHECK(events_between(s, 5.0, 5.025).empty());
+  CHECK(events_between(s, 0.0, 30.0).size() == 2);
+}
+
+TEST_CASE("bad scenarios fail before the first frame, naming file, line and key") {
+  CHECK(error_of("inputs:\n  - {t_s: 1, control: elevatr, set: 0.1}\n") ==
+        "s.yaml:14: inputs[0].control: unknown control 'elevatr' (known: elevator, aileron, "
+        "rudder, throttle, flaps_deg, brake_left, brake_right, brakes, pitch_trim)");
+  CHECK(error_of("inputs:\n  - {t_s: 1, control: throttle, set: 1.5}\n") ==
+        "s.yaml:14: inputs[0].set: must lie in [0, 1] (got 1.5)");
+  CHECK(error_of("inputs:\n  - {t_s: 99, control: throttle, set: 1}\n") ==
+        "s.yaml:14: inputs[0].t_s: must lie in [0, 30] (got 99)");
+  CHECK(error_of("events:\n  - {t_s: 1, event: explode}\n").find("unknown event 'explode'") !=
+        std::string::npos);
+  CHECK(error_of("expect:\n  - {column: alt_m}\n") ==
+        "s.yaml:14: expect[0]: needs at least one of min, max, max_abs");
+  CHECK(error_of("durations_s: 3\n") == "s.yaml:13: durations_s: unknown key");
+}
