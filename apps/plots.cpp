@@ -1,0 +1,85 @@
+#include "apps/plots.hpp"
+
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+
+namespace aw::apps {
+
+std::vector<PlotPanel> motion_panels() {
+  return {
+      {"Specific force at the pilot's head (body axes)",
+       "m/s^2",
+       {"fx_head_mps2", "fy_head_mps2", "fz_head_mps2"}},
+      {"High-pass filtered specific force (platform inertial frame)",
+       "m/s^2",
+       {"wo_hp_fx_mps2", "wo_hp_fy_mps2", "wo_hp_fz_mps2"}},
+      {"Simulator position", "m", {"plat_x_m", "plat_y_m", "plat_z_m"}},
+      {"Low-pass specific force, tilt channel", "m/s^2", {"wo_lp_fx_mps2", "wo_lp_fy_mps2"}},
+      {"Body angular rates", "deg/s", {"p_dps", "q_dps", "r_dps"}},
+      {"High-pass filtered angular rates", "deg/s", {"wo_hp_p_dps", "wo_hp_q_dps", "wo_hp_r_dps"}},
+      {"Platform angles (tilt + integrated rates)",
+       "deg",
+       {"plat_roll_deg", "plat_pitch_deg", "plat_yaw_deg"}},
+      {"Leg lengths", "m", {"leg1_m", "leg2_m", "leg3_m", "leg4_m", "leg5_m", "leg6_m"}},
+  };
+}
+
+std::string gnuplot_script(const std::filesystem::path& csv, const std::filesystem::path& dir,
+                           const std::string& stem, const std::vector<PlotPanel>& panels) {
+  const std::size_t rows = (panels.size() + 1) / 2;
+  std::string s;
+  auto out = std::back_inserter(s);
+  fmt::format_to(out,
+                 "# Drawn by aeroworks from {0}; re-run with: gnuplot {1}/{2}.gp\n"
+                 "set datafile separator ','\n"
+                 "set key top right font ',8' noautotitle\n"
+                 "set grid\n"
+                 "set xlabel 't [s]'\n",
+                 csv.string(), dir.string(), stem);
+  std::string body;
+  auto b = std::back_inserter(body);
+  for (const PlotPanel& p : panels) {
+    fmt::format_to(b, "set title \"{}\"\nset ylabel '{}'\nplot ", p.title, p.ylabel);
+    for (std::size_t i = 0; i < p.columns.size(); ++i) {
+      fmt::format_to(b, "'{}' using 't_s':'{}' with lines lw 1.5 title '{}'{}", csv.string(),
+                     p.columns[i], p.columns[i], i + 1 < p.columns.size() ? ", \\\n     " : "\n");
+    }
+  }
+  for (const char* terminal :
+       {"pngcairo noenhanced size 1600,{} font ',9'", "svg noenhanced size 1600,{} font ',9'"}) {
+    const bool png = terminal[0] == 'p';
+    fmt::format_to(out, "set terminal {}\nset output '{}/{}.{}'\n",
+                   fmt::format(fmt::runtime(terminal), 360 * rows), dir.string(), stem,
+                   png ? "png" : "svg");
+    fmt::format_to(out, "set multiplot layout {},2\n{}unset multiplot\n", rows, body);
+  }
+  return s;
+}
+
+bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& dir,
+                const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error) {
+  const std::filesystem::path script = dir / (stem + ".gp");
+  {
+    std::ofstream f(script);
+    if (!f) {
+      error = "cannot write " + script.string();
+      return false;
+    }
+    f << gnuplot_script(csv, dir, stem, panels);
+  }
+  const std::string command =
+      "gnuplot '" + script.string() + "' 2>'" + (dir / (stem + ".gnuplot.log")).string() + "'";
+  const int rc = std::system(command.c_str());
+  if (rc != 0) {
+    error = fmt::format("gnuplot failed (exit {}); see {}", WEXITSTATUS(rc),
+                        (dir / (stem + ".gnuplot.log")).string());
+    return false;
+  }
+  std::filesystem::remove(dir / (stem + ".gnuplot.log"));
+  return true;
+}
+
+}  // namespace aw::apps

@@ -1,0 +1,32 @@
+// Plots of a run's log.csv through gnuplot, as PNG and SVG: the seven signals of thesis
+// 8.5.2 (body specific force, high-pass filtered specific force, simulator position,
+// tilt-channel low-pass specific force, body angular rates, high-pass filtered angular
+// rates, integrated angles) plus the leg lengths. The gnuplot script is written next to
+// the images (plots.gp) so a user can restyle and re-run it.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace aw::apps {
+
+struct PlotPanel {
+  std::string title;
+  std::string ylabel;
+  std::vector<std::string> columns;  // log.csv columns plotted against t_s
+};
+
+// The thesis's seven panels plus leg lengths, by log column name.
+std::vector<PlotPanel> motion_panels();
+
+// The gnuplot script that draws `panels` from `csv` into stem.png and stem.svg in `dir`.
+std::string gnuplot_script(const std::filesystem::path& csv, const std::filesystem::path& dir,
+                           const std::string& stem, const std::vector<PlotPanel>& panels);
+
+// Writes the script and runs gnuplot on it. Returns false (with the reason in `error`)
+// when gnuplot is missing or fails; the log itself is unaffected.
+bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& dir,
+                const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error);
+
+}  // namespace aw::apps
