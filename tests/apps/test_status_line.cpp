@@ -1,0 +1,39 @@
+#include <doctest/doctest.h>
+
+#include <csignal>
+
+#include "apps/signals.hpp"
+#include "apps/status_line.hpp"
+
+using namespace aw::apps;
+
+TEST_CASE("indicators show the state they stand for") {
+  StatusView v;
+  v.com = ComState::disconnected;
+  v.out_of_range = true;
+  const std::string plain = format_status(v, false);
+  CHECK(plain.find("[COM down]") != std::string::npos);
+  CHECK(plain.find("[OUT OF RANGE]") != std::string::npos);
+  CHECK(plain.find("[PAUSE]") == std::string::npos);
+  v.paused = true;
+  v.fault = "ground impact";
+  CHECK(format_status(v, false).find("[PAUSE]") != std::string::npos);
+  CHECK(format_status(v, false).find("FAULT: ground impact") != std::string::npos);
+  // In colour the disconnected COM badge is red (41), PAUSE yellow (43).
+  CHECK(format_status(v, true).find("\x1b[97;41m COM ") != std::string::npos);
+  CHECK(format_status(v, true).find("\x1b[30;43m PAUSE ") != std::string::npos);
+}
+
+TEST_CASE("progress bar fills in proportion and clamps") {
+  CHECK(format_progress(30.0, 60.0, 10) == "[#####.....]  50% 30.0/60.0 s");
+  CHECK(format_progress(90.0, 60.0, 4) == "[####] 100% 90.0/60.0 s");
+}
+
+TEST_CASE("SIGTERM becomes a stop request, not a death") {
+  install_stop_handlers();
+  clear_stop_request();
+  CHECK_FALSE(stop_requested());
+  std::raise(SIGTERM);
+  CHECK(stop_requested());
+  clear_stop_request();
+}
