@@ -1,0 +1,48 @@
+// Linear analysis about an equilibrium: the numerical Jacobian of a state equation and the
+// naming of the eigenvalues of its longitudinal and lateral-directional parts as the
+// classical aircraft modes (Stevens & Lewis 4.4; Etkin & Reid 6.2 and 6.6).
+//
+// A mode with eigenvalue lambda = sigma + i omega has natural frequency wn = |lambda|,
+// damping ratio zeta = -sigma / wn, period 2 pi / omega (oscillatory modes), time constant
+// 1 / |sigma| (real modes, stable), and time to double ln 2 / sigma when sigma > 0.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace aw::aircraft {
+
+struct Mode {
+  std::string name;  // short period, phugoid, Dutch roll, roll subsidence, spiral, ...
+  double real = 0.0;
+  double imag = 0.0;  // >= 0: one entry per complex pair
+  double wn_rad_s = 0.0;
+  double zeta = 0.0;
+  double period_s = 0.0;          // 0 for real modes
+  double time_constant_s = 0.0;   // 1/|sigma|; for unstable modes the e-folding time
+  double time_to_double_s = 0.0;  // ln 2 / sigma for sigma > 0, else 0
+  double time_to_half_s = 0.0;    // ln 2 / -sigma for sigma < 0, else 0
+};
+
+// The mode quantities of one eigenvalue (named by the caller).
+Mode mode_of(std::complex<double> lambda, std::string name);
+
+// Names the eigenvalues of a longitudinal system (4 states: u, w or alpha, q, theta, in
+// any order): the faster oscillatory pair is the short period, the slower the phugoid.
+// When the short period is over-damped it appears as two real roots, named
+// "short period (real)"; a real pair of slow roots is "phugoid (real)".
+std::vector<Mode> longitudinal_modes(const Eigen::Matrix4d& a_long);
+
+// Names the eigenvalues of a lateral-directional system (4 states: v or beta, p, r, phi):
+// the oscillatory pair is the Dutch roll, the faster real root the roll subsidence, the
+// slower the spiral. Without a complex pair the roots are named "lateral (real)".
+std::vector<Mode> lateral_modes(const Eigen::Matrix4d& a_lat);
+
+// Central-difference Jacobian of f at x: column j is (f(x + h_j e_j) - f(x - h_j e_j)) / 2 h_j.
+Eigen::MatrixXd central_difference_jacobian(
+    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& x,
+    const Eigen::VectorXd& steps);
+
+}  // namespace aw::aircraft
