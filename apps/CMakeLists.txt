@@ -1,7 +1,7 @@
 # The application layer: everything that touches a clock, a file or a device on behalf of
 # the user. aeroworks_app holds the pieces the subcommands share, so tests can link them.
 aw_add_library(app
-  SOURCES scenario.cpp frame_pacer.cpp csv_log.cpp plots.cpp signals.cpp status_line.cpp
+  SOURCES scenario.cpp frame_pacer.cpp csv_log.cpp plots.cpp signals.cpp status_line.cpp motion_supervisor.cpp
   DEPS aeroworks::aircraft aeroworks::cueing aeroworks::platform aeroworks::comms fmt::fmt)
 
 # The aeroworks executable: one source file per subcommand, registered in main.cpp.

@@ -8,5 +8,5 @@ set_tests_properties("apps: --help lists the program" PROPERTIES
   PASS_REGULAR_EXPRESSION "AeroWorks")
 
 aw_add_test_suite(apps
-  SOURCES test_scenario.cpp test_frame_pacer.cpp test_csv_log.cpp test_status_line.cpp
+  SOURCES test_scenario.cpp test_frame_pacer.cpp test_csv_log.cpp test_status_line.cpp test_motion_supervisor.cpp
   DEPS aeroworks::app)

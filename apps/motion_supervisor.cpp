@@ -1,0 +1,111 @@
+#include "apps/motion_supervisor.hpp"
+
+#include <algorithm>
+
+namespace aw::apps {
+namespace {
+
+double smooth_step(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3.0 - 2.0 * u);
+}
+
+}  // namespace
+
+const char* to_string(MotionState state) {
+  switch (state) {
+    case MotionState::parked: return "parked";
+    case MotionState::engaging: return "engaging";
+    case MotionState::running: return "running";
+    case MotionState::paused: return "paused";
+    case MotionState::washing_out: return "washing out";
+    case MotionState::parking: return "parking";
+  }
+  return "?";
+}
+
+platform::Pose blend(const platform::Pose& a, const platform::Pose& b, double s) {
+  platform::Pose p;
+  p.p_w_m = a.p_w_m + s * (b.p_w_m - a.p_w_m);
+  p.roll_rad = a.roll_rad + s * (b.roll_rad - a.roll_rad);
+  p.pitch_rad = a.pitch_rad + s * (b.pitch_rad - a.pitch_rad);
+  p.yaw_rad = a.yaw_rad + s * (b.yaw_rad - a.yaw_rad);
+  return p;
+}
+
+MotionSupervisor::MotionSupervisor(platform::Pose park_pose, MotionTiming timing)
+    : park_pose_(park_pose), timing_(timing), last_(park_pose) {}
+
+void MotionSupervisor::begin_transition(MotionState next, const platform::Pose& to,
+                                        double duration_s) {
+  state_ = next;
+  from_ = last_;
+  to_ = to;
+  elapsed_s_ = 0.0;
+  duration_s_ = std::max(duration_s, 1e-9);
+}
+
+void MotionSupervisor::engage() {
+  if (state_ != MotionState::parked) return;
+  begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
+  blend_into_cue_ = true;
+}
+
+void MotionSupervisor::park() {
+  if (state_ == MotionState::parked || state_ == MotionState::parking) return;
+  begin_transition(MotionState::parking, park_pose_, timing_.park_s);
+  blend_into_cue_ = false;
+}
+
+void MotionSupervisor::pause() {
+  if (state_ == MotionState::running) state_ = MotionState::paused;
+}
+
+void MotionSupervisor::resume() {
+  // The washout was frozen with the aircraft, so its cue equals the held pose: following
+  // it again is continuous.
+  if (state_ == MotionState::paused) state_ = MotionState::running;
+}
+
+void MotionSupervisor::input_lost() {
+  if (state_ == MotionState::running || state_ == MotionState::paused) {
+    begin_transition(MotionState::washing_out, platform::Pose{}, timing_.washout_s);
+    blend_into_cue_ = false;
+  }
+}
+
+void MotionSupervisor::input_restored() {
+  if (state_ == MotionState::washing_out) {
+    // Blend from where the platform is back into the live cue.
+    begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
+    blend_into_cue_ = true;
+  }
+}
+
+platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
+  switch (state_) {
+    case MotionState::parked: last_ = park_pose_; break;
+    case MotionState::paused: break;  // hold
+    case MotionState::running: last_ = cue; break;
+    case MotionState::engaging:
+    case MotionState::washing_out:
+    case MotionState::parking: {
+      elapsed_s_ += dt_s;
+      const double s = smooth_step(elapsed_s_ / duration_s_);
+      last_ = blend(from_, blend_into_cue_ ? cue : to_, s);
+      if (elapsed_s_ >= duration_s_) {
+        if (state_ == MotionState::engaging) state_ = MotionState::running;
+        if (state_ == MotionState::parking) state_ = MotionState::parked;
+        // washing_out stays at neutral until the input returns or the run parks.
+        if (state_ == MotionState::washing_out) {
+          from_ = to_;
+          elapsed_s_ = duration_s_;
+        }
+      }
+      break;
+    }
+  }
+  return last_;
+}
+
+}  // namespace aw::apps

@@ -1,0 +1,63 @@
+// What the platform is allowed to do, frame by frame: the safe-motion sequence of the
+// simulator (issue "aeroworks run", item 6; thesis 8.5.5 for PAUSE).
+//
+//   parked --engage--> engaging --(done)--> running <--pause/resume--> paused
+//   running --input lost for hold_s--> washing out (to neutral, stays there)
+//   any --park (SIGINT, SIGTERM, fault, end of run)--> parking --(done)--> parked
+//
+// Transitions between poses follow a smooth-step s(u) = 3u^2 - 2u^3 (zero velocity at
+// both ends), so the platform never jumps. The supervisor works in platform poses
+// relative to neutral and leaves limits and inverse kinematics to the platform library,
+// which still clamps whatever comes out of here.
+#pragma once
+
+#include <string>
+
+#include "platform/pose.hpp"
+
+namespace aw::apps {
+
+enum class MotionState { parked, engaging, running, paused, washing_out, parking };
+
+const char* to_string(MotionState state);
+
+struct MotionTiming {
+  double engage_s = 3.0;   // park -> neutral
+  double park_s = 3.0;     // current pose -> park
+  double washout_s = 2.0;  // current pose -> neutral after an input is lost
+};
+
+class MotionSupervisor {
+ public:
+  // park_pose: the resting pose relative to neutral (e.g. fully lowered).
+  MotionSupervisor(platform::Pose park_pose, MotionTiming timing);
+
+  void engage();          // from parked: rise to neutral, then follow the cue
+  void park();            // from any state: go to the park pose
+  void pause();           // hold the current pose (running only)
+  void resume();          // continue from the held pose without a jump
+  void input_lost();      // the cue source is gone: wash out to neutral
+  void input_restored();  // back to following the cue
+
+  // One frame: the pose to command, given the cue the washout computed this frame.
+  platform::Pose step(const platform::Pose& cue, double dt_s);
+
+  MotionState state() const { return state_; }
+  bool parked() const { return state_ == MotionState::parked; }
+
+ private:
+  void begin_transition(MotionState next, const platform::Pose& to, double duration_s);
+
+  platform::Pose park_pose_;
+  MotionTiming timing_;
+  MotionState state_ = MotionState::parked;
+  platform::Pose last_;  // last commanded pose
+  platform::Pose from_, to_;
+  double elapsed_s_ = 0.0, duration_s_ = 0.0;
+  bool blend_into_cue_ = false;  // engaging / resuming: the target is the moving cue
+};
+
+// Linear interpolation of poses in each coordinate (small angles, as platform poses are).
+platform::Pose blend(const platform::Pose& a, const platform::Pose& b, double s);
+
+}  // namespace aw::apps

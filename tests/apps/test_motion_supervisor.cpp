@@ -1,0 +1,75 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "apps/motion_supervisor.hpp"
+
+using namespace aw::apps;
+using aw::platform::Pose;
+
+namespace {
+
+Pose lowered() {
+  Pose p;
+  p.p_w_m.z() = 0.05;  // 5 cm below neutral (z down)
+  return p;
+}
+
+double distance(const Pose& a, const Pose& b) {
+  return (a.p_w_m - b.p_w_m).norm() + std::abs(a.roll_rad - b.roll_rad) +
+         std::abs(a.pitch_rad - b.pitch_rad) + std::abs(a.yaw_rad - b.yaw_rad);
+}
+
+}  // namespace
+
+TEST_CASE("engage rises from park to the cue without a jump, then follows the cue") {
+  MotionSupervisor m(lowered(), {3.0, 3.0, 2.0});
+  const double dt = 0.025;
+  Pose cue;
+  cue.pitch_rad = 0.02;
+  CHECK(distance(m.step(cue, dt), lowered()) == 0.0);  // parked: ignores the cue
+  m.engage();
+  Pose last = lowered();
+  double max_step = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const Pose p = m.step(cue, dt);
+    max_step = std::max(max_step, distance(p, last));
+    last = p;
+  }
+  CHECK(m.state() == MotionState::running);
+  CHECK(distance(last, cue) < 1e-12);
+  // A smooth-step over 3 s from 5 cm: peak speed 1.5 * 0.05 / 3 m/s -> per frame at 40 Hz.
+  CHECK(max_step < 1.5 * (0.05 + 0.02) / 3.0 * dt * 1.01);
+}
+
+TEST_CASE("pause holds the pose and resume continues from it") {
+  MotionSupervisor m(lowered(), {0.1, 0.1, 0.1});
+  m.engage();
+  Pose cue;
+  cue.roll_rad = 0.1;
+  for (int i = 0; i < 10; ++i) m.step(cue, 0.025);
+  REQUIRE(m.state() == MotionState::running);
+  m.pause();
+  Pose moved = cue;
+  moved.roll_rad = 0.3;  // a paused washout would not move; the supervisor holds anyway
+  CHECK(m.step(moved, 0.025).roll_rad == 0.1);
+  m.resume();
+  CHECK(m.step(cue, 0.025).roll_rad == 0.1);
+}
+
+TEST_CASE("a lost input washes out to neutral and stays; park ends parked") {
+  MotionSupervisor m(lowered(), {0.1, 0.5, 1.0});
+  m.engage();
+  Pose cue;
+  cue.p_w_m.x() = 0.02;
+  for (int i = 0; i < 10; ++i) m.step(cue, 0.025);
+  m.input_lost();
+  CHECK(m.state() == MotionState::washing_out);
+  Pose p;
+  for (int i = 0; i < 60; ++i) p = m.step(cue, 0.025);
+  CHECK(distance(p, Pose{}) < 1e-12);
+  m.park();
+  for (int i = 0; i < 30; ++i) p = m.step(cue, 0.025);
+  CHECK(m.parked());
+  CHECK(distance(p, lowered()) < 1e-12);
+}
