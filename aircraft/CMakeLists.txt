@@ -1,5 +1,6 @@
 aw_add_library(aircraft
   SOURCES wgs84.cpp geodetic.cpp earth_frames.cpp gravity.cpp attitude.cpp atmosphere.cpp
+          aircraft_params.cpp
   DEPS aeroworks::common Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::kinsol_shared
        SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
        SUNDIALS::sunmatrixdense_shared)

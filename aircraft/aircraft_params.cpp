@@ -1,0 +1,130 @@
+#include "aircraft/aircraft_params.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <sstream>
+
+namespace aw::aircraft {
+
+Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, double ixz,
+                               double iyz) {
+  Eigen::Matrix3d j;
+  j << ixx, -ixy, -ixz,  //
+      -ixy, iyy, -iyz,   //
+      -ixz, -iyz, izz;
+  return j;
+}
+
+namespace {
+
+Eigen::Vector3d vector3(const YamlMap& map, std::string_view key) {
+  const auto v = map.array<3>(key);
+  return {v[0], v[1], v[2]};
+}
+
+EarthParams read_earth(const YamlMap& root) {
+  EarthParams earth;
+  const auto section = root.optional_map("earth");
+  if (!section) return earth;
+  const auto model = section->get<std::string>("model");
+  if (model == "wgs84") {
+    earth.model = EarthModel::wgs84;
+  } else if (model == "flat") {
+    earth.model = EarthModel::flat;
+    earth.gravity_mps2 = section->has("gravity_mps2") ? section->positive("gravity_mps2") : 9.80665;
+  } else {
+    section->fail("model", "must be 'wgs84' or 'flat' (got '" + model + "')");
+  }
+  section->finish();
+  return earth;
+}
+
+AtmosphereParams read_atmosphere(const YamlMap& root) {
+  AtmosphereParams atmosphere;
+  const auto section = root.optional_map("atmosphere");
+  if (!section) return atmosphere;
+  const auto model = section->get<std::string>("model");
+  if (model == "isa") {
+    atmosphere.model = AtmosphereModel::isa1976;
+    atmosphere.temperature_offset_k = section->has("temperature_offset_k")
+                                          ? section->in_range("temperature_offset_k", -100.0, 100.0)
+                                          : 0.0;
+  } else if (model == "stevens-lewis") {
+    atmosphere.model = AtmosphereModel::stevens_lewis;
+  } else {
+    section->fail("model", "must be 'isa' or 'stevens-lewis' (got '" + model + "')");
+  }
+  section->finish();
+  return atmosphere;
+}
+
+MassProperties read_mass(const YamlMap& root) {
+  const YamlMap section = root.map("mass");
+  MassProperties mass;
+  mass.mass_kg = section.positive("mass_kg");
+  mass.cg_ref_m = vector3(section, "cg_m");
+  const YamlMap in = section.map("inertia");
+  mass.inertia_kgm2 =
+      inertia_tensor(in.positive("ixx_kgm2"), in.positive("iyy_kgm2"), in.positive("izz_kgm2"),
+                     in.get_or<double>("ixy_kgm2", 0.0), in.get_or<double>("ixz_kgm2", 0.0),
+                     in.get_or<double>("iyz_kgm2", 0.0));
+  in.finish();
+  // A real mass distribution has a positive definite tensor whose principal moments obey
+  // the triangle inequality (each at most the sum of the other two).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mass.inertia_kgm2);
+  const Eigen::Vector3d principal = eig.eigenvalues();
+  if (!(principal.minCoeff() > 0.0)) {
+    std::ostringstream why;
+    why << "inertia tensor is not positive definite (principal moments " << principal.transpose()
+        << " kg m^2)";
+    section.fail("inertia", why.str());
+  }
+  if (principal[2] > (principal[0] + principal[1]) * (1.0 + 1e-12)) {
+    std::ostringstream why;
+    why << "principal moments " << principal.transpose()
+        << " kg m^2 violate the triangle inequality: no mass distribution has them";
+    section.fail("inertia", why.str());
+  }
+  section.finish();
+  return mass;
+}
+
+IntegratorParams read_integrator(const YamlMap& root) {
+  IntegratorParams integrator;
+  const auto section = root.optional_map("integrator");
+  if (!section) return integrator;
+  const auto method = section->get_or<std::string>("method", "adams");
+  if (method == "adams") {
+    integrator.method = IntegrationMethod::adams;
+  } else if (method == "bdf") {
+    integrator.method = IntegrationMethod::bdf;
+  } else {
+    section->fail("method", "must be 'adams' or 'bdf' (got '" + method + "')");
+  }
+  if (section->has("rtol")) integrator.rtol = section->in_range("rtol", 1e-14, 1e-2);
+  if (section->has("atol")) integrator.atol = section->in_range("atol", 1e-16, 1.0);
+  section->finish();
+  return integrator;
+}
+
+}  // namespace
+
+AircraftParams read_aircraft_params(const YamlMap& root) {
+  AircraftParams params;
+  params.name = root.get<std::string>("name");
+  params.earth = read_earth(root);
+  params.atmosphere = read_atmosphere(root);
+  params.mass = read_mass(root);
+  params.pilot_head_ref_m = vector3(root, "pilot_head_m");
+  params.integrator = read_integrator(root);
+  return params;
+}
+
+Aircraft load_aircraft(const std::filesystem::path& file) {
+  const YamlMap root = YamlMap::load_file(file);
+  Aircraft aircraft;
+  aircraft.params = read_aircraft_params(root);
+  root.finish();
+  return aircraft;
+}
+
+}  // namespace aw::aircraft

@@ -1,0 +1,76 @@
+// The constant description of an aircraft that the equations of motion need, read from
+// the aircraft YAML file (sections name, earth, atmosphere, mass, pilot_head_m,
+// integrator; the force model's sections are read elsewhere).
+//
+// Mass properties are given in the aircraft reference frame (a fixed structural point,
+// axes x forward, y right, z down); the equations of motion put the body-frame origin at
+// the CG, so a point p_ref of the airframe is at r_b = p_ref - cg_ref in body axes.
+// Inertia tensor about the CG (thesis eq. 6.14): diagonal Jxx, Jyy, Jzz; off-diagonal
+// elements are minus the product integrals (Jxy = int x y dm, ...). Units: SI.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "aircraft/atmosphere.hpp"
+#include "aircraft/force_model.hpp"
+#include "common/yaml_reader.hpp"
+
+namespace aw::aircraft {
+
+enum class EarthModel {
+  wgs84,  // rotating WGS-84 ellipsoid, J2 gravity, position in ECEF
+  flat,   // flat, non-rotating Earth with constant gravity, position in local NED
+};
+
+struct EarthParams {
+  EarthModel model = EarthModel::wgs84;
+  double gravity_mps2 = 9.80665;  // flat Earth only
+};
+
+struct MassProperties {
+  double mass_kg = 1.0;
+  Eigen::Vector3d cg_ref_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Identity();  // tensor about the CG
+};
+
+enum class IntegrationMethod { adams, bdf };
+
+struct IntegratorParams {
+  IntegrationMethod method = IntegrationMethod::adams;
+  double rtol = 1e-8;
+  double atol = 1e-8;
+};
+
+struct AircraftParams {
+  std::string name;
+  EarthParams earth;
+  AtmosphereParams atmosphere;
+  MassProperties mass;
+  Eigen::Vector3d pilot_head_ref_m = Eigen::Vector3d::Zero();
+  IntegratorParams integrator;
+
+  // The pilot's head relative to the CG, body axes.
+  Eigen::Vector3d pilot_head_b_m() const { return pilot_head_ref_m - mass.cg_ref_m; }
+};
+
+// The inertia tensor from the moments and the product integrals (thesis eq. 6.14).
+Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, double ixz,
+                               double iyz);
+
+// Reads and validates this file's sections of an aircraft file; does not reject other
+// top-level keys (the force model reads those). Throws YamlError naming file, key, line.
+AircraftParams read_aircraft_params(const YamlMap& root);
+
+// An aircraft: its parameters and what pushes on it (null: a bare rigid body).
+struct Aircraft {
+  AircraftParams params;
+  std::shared_ptr<const ForceModel> forces;
+};
+
+// Loads an aircraft file; every key must be known.
+Aircraft load_aircraft(const std::filesystem::path& file);
+
+}  // namespace aw::aircraft

@@ -1,0 +1,17 @@
+# A bare rigid body on the rotating WGS-84 Earth: mass and inertia only, no forces.
+# Used to check the equations of motion and for the aircraft-core benchmark.
+name: rigid-body
+earth: {model: wgs84}
+atmosphere: {model: isa, temperature_offset_k: 0}
+mass:
+  mass_kg: 1000
+  cg_m: [2.0, 0.0, 0.3]
+  inertia:
+    ixx_kgm2: 1200
+    iyy_kgm2: 1800
+    izz_kgm2: 2600
+    ixy_kgm2: 30
+    ixz_kgm2: 120
+    iyz_kgm2: -20
+pilot_head_m: [3.0, -0.3, -0.6]
+integrator: {method: adams, rtol: 1.0e-8, atol: 1.0e-8}
