@@ -1,6 +1,7 @@
 aw_add_library(aircraft
   SOURCES wgs84.cpp geodetic.cpp earth_frames.cpp gravity.cpp attitude.cpp atmosphere.cpp
-          aircraft_params.cpp
+          aircraft_params.cpp equations_of_motion.cpp aircraft_state.cpp cvode_handles.cpp
+          simulation.cpp turbulence.cpp
   DEPS aeroworks::common Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::kinsol_shared
        SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
        SUNDIALS::sunmatrixdense_shared)

@@ -1,0 +1,262 @@
+#include "aircraft/simulation.hpp"
+
+#include <cvode/cvode_ls.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+#include <utility>
+
+#include "aircraft/earth_frames.hpp"
+
+namespace aw::aircraft {
+
+namespace {
+
+bool same_controls(const ControlInputs& a, const ControlInputs& b) {
+  return a.elevator == b.elevator && a.aileron == b.aileron && a.rudder == b.rudder &&
+         a.throttle == b.throttle && a.flaps_deg == b.flaps_deg && a.brake_left == b.brake_left &&
+         a.brake_right == b.brake_right && a.pitch_trim == b.pitch_trim;
+}
+
+std::span<double> span_of(N_Vector v) {
+  return {N_VGetArrayPointer(v), static_cast<std::size_t>(N_VGetLength(v))};
+}
+
+bool all_finite(std::span<const double> x) {
+  for (const double v : x) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// The C callbacks: unpack, call the pure function, pack. An exception becomes a fatal
+// return (-1) with its message kept for advance_to; a non-finite derivative becomes a
+// recoverable one (+1), so CVODE retries with a smaller step.
+struct Simulation::Callbacks {
+  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+    auto* sim = static_cast<Simulation*>(user);
+    try {
+      const std::span<double> out = span_of(ydot);
+      state_derivative(sim->params_, sim->forces_.get(), sim->env_, t, span_of(y), sim->controls_,
+                       out);
+      return all_finite(out) ? 0 : 1;
+    } catch (const std::exception& e) {
+      sim->model_error_ = e.what();
+    } catch (...) {
+      sim->model_error_ = "unknown exception in the right-hand side";
+    }
+    return -1;
+  }
+
+  static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
+    auto* sim = static_cast<Simulation*>(user);
+    try {
+      const std::span<double> x = span_of(y);
+      const RigidBodyState body = unpack_state(x.first(rigid_body_state_size));
+      const bool need_air = sim->forces_ != nullptr;
+      const FlightCondition c = flight_condition(sim->params_, sim->env_, t, body, need_air);
+      g[0] = c.height_agl_m;  // ground impact of the CG
+      if (sim->forces_ != nullptr && sim->forces_->root_count() > 0) {
+        sim->forces_->roots(c, x.subspan(rigid_body_state_size),
+                            std::span<double>(g + 1, sim->forces_->root_count()));
+      }
+      return 0;
+    } catch (const std::exception& e) {
+      sim->model_error_ = e.what();
+    } catch (...) {
+      sim->model_error_ = "unknown exception in a root function";
+    }
+    return -1;
+  }
+
+  static void error_handler(int /*code*/, const char* module, const char* function, char* msg,
+                            void* user) {
+    // Keep CVODE's text for the exception instead of printing it to stderr.
+    auto* sim = static_cast<Simulation*>(user);
+    if (sim->model_error_.empty()) {
+      sim->model_error_ = std::string(module) + " " + function + ": " + msg;
+    }
+  }
+};
+
+Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> forces,
+                       const InitialCondition& initial, const EnvironmentSettings& environment,
+                       const ControlInputs& controls)
+    : params_(std::move(params)),
+      forces_(std::move(forces)),
+      settings_(environment),
+      turbulence_(environment.turbulence),
+      controls_(controls),
+      n_model_(forces_ != nullptr ? forces_->state_size() : 0),
+      context_(make_context()) {
+  env_.wind_ned_mps = environment.wind_ned_mps;
+  env_.ground_elevation_m = environment.ground_elevation_m;
+  env_.flat_origin = {initial.position.lat_rad, initial.position.lon_rad, 0.0};
+
+  const auto n = static_cast<sunindextype>(rigid_body_state_size + n_model_);
+  y_ = make_serial_vector(n, context_.get());
+  N_VConst(0.0, y_.get());
+
+  const bool adams = params_.integrator.method == IntegrationMethod::adams;
+  cvode_ =
+      CvodeMemory(check_ptr(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context_.get()), "CVodeCreate"));
+  void* mem = cvode_.get();
+  check(CVodeInit(mem, &Callbacks::rhs, 0.0, y_.get()), "CVodeInit");
+  check(CVodeSStolerances(mem, params_.integrator.rtol, params_.integrator.atol),
+        "CVodeSStolerances");
+  check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+  check(CVodeSetErrHandlerFn(mem, &Callbacks::error_handler, this), "CVodeSetErrHandlerFn");
+  check(CVodeSetMaxNumSteps(mem, 1000000), "CVodeSetMaxNumSteps");
+  if (adams) {
+    nonlinear_solver_ = SunNonlinearSolver(
+        check_ptr(SUNNonlinSol_FixedPoint(y_.get(), 0, context_.get()), "SUNNonlinSol_FixedPoint"));
+    check(CVodeSetNonlinearSolver(mem, nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
+  } else {
+    matrix_ = SunMatrix(check_ptr(SUNDenseMatrix(n, n, context_.get()), "SUNDenseMatrix"));
+    linear_solver_ = SunLinearSolver(
+        check_ptr(SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()), "SUNLinSol_Dense"));
+    check(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+  }
+  const int n_roots = 1 + static_cast<int>(forces_ != nullptr ? forces_->root_count() : 0);
+  roots_found_.assign(static_cast<std::size_t>(n_roots), 0);
+  check(CVodeRootInit(mem, n_roots, &Callbacks::roots), "CVodeRootInit");
+
+  set_initial_condition(initial, 0.0);
+}
+
+Simulation::~Simulation() = default;
+
+RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
+  const Geodetic& p = initial.position;
+  const Eigen::Quaterniond q_nb = quaternion_from_euler(initial.attitude);
+  const Eigen::Matrix3d r_nb = q_nb.toRotationMatrix();
+  RigidBodyState s;
+  s.v_b_mps = initial.velocity_axes == InitialCondition::VelocityAxes::ned
+                  ? Eigen::Vector3d(r_nb.transpose() * initial.velocity_mps)
+                  : initial.velocity_mps;
+  if (params_.earth.model == EarthModel::flat) {
+    s.position_m = {0.0, 0.0, -p.alt_m};  // the origin is below the start point, at height 0
+    s.q_wxyz = {q_nb.w(), q_nb.x(), q_nb.y(), q_nb.z()};
+    s.omega_b_radps = initial.omega_b_radps;
+  } else {
+    s.position_m = geodetic_to_ecef(p);
+    const Eigen::Matrix3d r_en = ned_to_ecef(p.lat_rad, p.lon_rad);
+    const Eigen::Quaterniond q_eb(r_en * r_nb);
+    s.q_wxyz = {q_eb.w(), q_eb.x(), q_eb.y(), q_eb.z()};
+    // The body turns with the Earth plus its own rate relative to it.
+    s.omega_b_radps = initial.omega_b_radps + (r_en * r_nb).transpose() * earth_rate_ecef_radps();
+  }
+  return s;
+}
+
+void Simulation::set_initial_condition(const InitialCondition& initial, double t_s) {
+  env_.flat_origin = {initial.position.lat_rad, initial.position.lon_rad, 0.0};
+  std::vector<double> model_x(n_model_, 0.0);
+  if (forces_ != nullptr) forces_->initial_state(controls_, model_x);
+  set_state(t_s, state_from(initial), model_x);
+}
+
+void Simulation::set_state(double t_s, const RigidBodyState& state,
+                           std::span<const double> model_x) {
+  if (!model_x.empty() && model_x.size() != n_model_) {
+    throw std::invalid_argument("Simulation::set_state: the force model has " +
+                                std::to_string(n_model_) + " states, got " +
+                                std::to_string(model_x.size()));
+  }
+  RigidBodyState s = state;
+  const bool finite = s.position_m.allFinite() && s.v_b_mps.allFinite() && s.q_wxyz.allFinite() &&
+                      s.omega_b_radps.allFinite() && all_finite(model_x) && std::isfinite(t_s);
+  if (!finite || !(s.q_wxyz.norm() > 0.0)) {
+    throw std::invalid_argument(
+        "Simulation::set_state: the state must be finite with a non-zero quaternion");
+  }
+  const std::span<double> y = span_of(y_.get());
+  s.q_wxyz.normalize();
+  pack_state(s, y.first(rigid_body_state_size));
+  for (std::size_t i = 0; i < model_x.size(); ++i) y[rigid_body_state_size + i] = model_x[i];
+  t_ = t_s;
+  body_ = s;
+  impacted_ = false;
+  restart();
+}
+
+void Simulation::restart() {
+  long steps = 0;
+  long rhs = 0;
+  check(CVodeGetNumSteps(cvode_.get(), &steps), "CVodeGetNumSteps");
+  check(CVodeGetNumRhsEvals(cvode_.get(), &rhs), "CVodeGetNumRhsEvals");
+  steps_before_reinit_ += steps;
+  rhs_before_reinit_ += rhs;
+  check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
+  ++reinits_;
+}
+
+void Simulation::copy_out_of_solver() {
+  body_ = unpack_state(span_of(y_.get()).first(rigid_body_state_size));
+}
+
+void Simulation::advance_to(double t_s, const ControlInputs& controls) {
+  if (impacted_ || !(t_s > t_)) return;
+  bool restart_needed = !same_controls(controls, controls_);
+  controls_ = controls;
+  if (settings_.turbulence.intensity != TurbulenceIntensity::none) {
+    // Turbulence is sampled once per frame at the frame's start and held over it.
+    const FlightCondition c = flight_condition(params_, env_, t_, body_, false);
+    env_.gust_b_mps = turbulence_.step(t_s - t_, c.v_air_b_mps.norm(), c.height_agl_m);
+    restart_needed = true;
+  }
+  if (restart_needed) restart();
+
+  while (t_ < t_s) {
+    double t_reached = t_;
+    model_error_.clear();
+    const int rc = CVode(cvode_.get(), t_s, y_.get(), &t_reached, CV_NORMAL);
+    if (rc < 0) {
+      const std::string why = model_error_;
+      check(rc, ("CVode (t = " + std::to_string(t_reached) + " s" +
+                 (why.empty() ? std::string(")") : "; " + why + ")"))
+                    .c_str());
+    }
+    t_ = t_reached;
+    copy_out_of_solver();
+    if (rc != CV_ROOT_RETURN) break;
+    ++root_returns_;
+    check(CVodeGetRootInfo(cvode_.get(), roots_found_.data()), "CVodeGetRootInfo");
+    if (roots_found_[0] < 0) {  // CG height above ground crossing zero downwards
+      impacted_ = true;
+      return;
+    }
+    restart();  // a force-model event: the right-hand side changes character here
+  }
+  t_ = t_s;
+}
+
+std::span<const double> Simulation::model_state() const {
+  return span_of(y_.get()).subspan(rigid_body_state_size);
+}
+
+AircraftState Simulation::state() const {
+  AircraftState s =
+      aircraft_state(params_, forces_.get(), env_, t_, body_, model_state(), controls_);
+  s.ground_impact = impacted_;
+  return s;
+}
+
+IntegratorStats Simulation::stats() const {
+  IntegratorStats s;
+  check(CVodeGetNumSteps(cvode_.get(), &s.steps), "CVodeGetNumSteps");
+  check(CVodeGetNumRhsEvals(cvode_.get(), &s.rhs_evaluations), "CVodeGetNumRhsEvals");
+  s.steps += steps_before_reinit_;
+  s.rhs_evaluations += rhs_before_reinit_;
+  s.reinits = reinits_;
+  s.root_returns = root_returns_;
+  return s;
+}
+
+}  // namespace aw::aircraft

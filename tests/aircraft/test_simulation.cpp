@@ -1,0 +1,402 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "aircraft/earth_frames.hpp"
+#include "aircraft/gravity.hpp"
+#include "aircraft/simulation.hpp"
+#include "aircraft/wgs84.hpp"
+#include "tests/reference/free_fall.hpp"
+#include "tests/reference/torque_free_body.hpp"
+
+using namespace aw::aircraft;
+namespace ref = aw::reference;
+constexpr double pi = std::numbers::pi;
+constexpr double frame_s = 1.0 / 40.0;
+
+namespace {
+
+AircraftParams body(EarthModel earth, const Eigen::Matrix3d& inertia, double tol = 1e-10) {
+  AircraftParams p;
+  p.name = "test body";
+  p.earth.model = earth;
+  p.mass.mass_kg = 500.0;
+  p.mass.cg_ref_m = {1.0, 0.0, 0.0};
+  p.mass.inertia_kgm2 = inertia;
+  p.pilot_head_ref_m = {2.0, 0.5, -0.4};
+  p.integrator.rtol = tol;
+  p.integrator.atol = tol;
+  return p;
+}
+
+// An asymmetric tensor with products of inertia (principal moments about 1190, 1820, 2600).
+const Eigen::Matrix3d asymmetric = inertia_tensor(1200.0, 1800.0, 2600.0, 30.0, 120.0, -20.0);
+
+// Holds the body as the ground would: a force against gravity (known in NED at the start
+// point, turned into body axes) and, since the Earth's rotation axis is not a principal
+// axis of the body, the moment omega x (J omega) that keeps it turning with the Earth.
+class Support : public ForceModel {
+ public:
+  Support(const MassProperties& mass, const Eigen::Vector3d& g_ned)
+      : mg_ned_(mass.mass_kg * g_ned), inertia_(mass.inertia_kgm2) {}
+  Wrench evaluate(const FlightCondition& c, const ControlInputs&, std::span<const double>,
+                  std::span<double>) const override {
+    Wrench w;
+    w.force_b_n = -(c.r_nb.transpose() * mg_ned_);
+    w.moment_b_nm = c.omega_b_radps.cross(inertia_ * c.omega_b_radps);
+    return w;
+  }
+
+ private:
+  Eigen::Vector3d mg_ned_;
+  Eigen::Matrix3d inertia_;
+};
+
+// Start conditions. (Aggregate initialisation with {} would leave Eigen vectors
+// uninitialised, so the tests build them here.)
+InitialCondition at_height(double alt_m, const Eigen::Vector3d& omega_b = Eigen::Vector3d::Zero()) {
+  InitialCondition ic;
+  ic.position.alt_m = alt_m;
+  ic.omega_b_radps = omega_b;
+  return ic;
+}
+
+// Far below: bodies in these tests fall for as long as they like.
+EnvironmentSettings no_ground() {
+  EnvironmentSettings env;
+  env.ground_elevation_m = -1e7;
+  return env;
+}
+
+Eigen::Vector3d gravity_ned_at(const Geodetic& p) {
+  return ned_to_ecef(p.lat_rad, p.lon_rad).transpose() * gravity_ecef(geodetic_to_ecef(p));
+}
+
+}  // namespace
+
+TEST_CASE("flat Earth: a tumbling body falls along the closed-form parabola") {
+  InitialCondition ic;
+  ic.position = {0.5, 0.1, 2000.0};
+  ic.attitude = {0.3, 0.2, 1.0};
+  ic.velocity_mps = {50.0, -20.0, -10.0};
+  ic.omega_b_radps = {0.5, -0.3, 0.8};
+  for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
+    AircraftParams p = body(EarthModel::flat, asymmetric);
+    p.integrator.method = method;
+    Simulation sim(p, nullptr, ic);
+    const ref::FreeFall fall{{0.0, 0.0, -2000.0}, ic.velocity_mps, {0.0, 0.0, 9.80665}};
+    double worst_p = 0.0;
+    double worst_v = 0.0;
+    for (int k = 1; k <= 400; ++k) {
+      const double t = k * frame_s;
+      sim.advance_to(t, {});
+      const AircraftState s = sim.state();
+      worst_p = std::max(worst_p, (s.position_ned_m - fall.position(t)).norm());
+      worst_v = std::max(worst_v, (s.v_ned_mps - fall.velocity(t)).norm());
+    }
+    CHECK(worst_p < 1e-5);
+    CHECK(worst_v < 1e-6);
+    // An accelerometer at the CG of a falling body reads nothing.
+    CHECK(sim.state().f_cg_b_mps2.norm() < 1e-6);
+    CHECK(sim.state().position.alt_m ==
+          doctest::Approx(2000.0 - 10.0 * -10.0 - 0.5 * 9.80665 * 100.0));
+  }
+}
+
+TEST_CASE("flat Earth: a body held up reads (0, 0, -g) and its head rides a spin exactly") {
+  // Level, at rest, with the support force: the accelerometer reads -g in body z.
+  AircraftParams p = body(EarthModel::flat, asymmetric);
+  InitialCondition ic;
+  ic.position.alt_m = 10.0;
+  Simulation held(p, std::make_shared<Support>(p.mass, Eigen::Vector3d(0, 0, 9.80665)), ic);
+  held.advance_to(5.0, {});
+  CHECK((held.state().f_cg_b_mps2 - Eigen::Vector3d(0, 0, -9.80665)).norm() < 1e-9);
+  CHECK(held.state().load_factor == doctest::Approx(1.0));
+  CHECK(held.state().position.alt_m == doctest::Approx(10.0).epsilon(1e-12));
+
+  // Steady spin about a principal axis in free fall: the head, r from the CG, feels only
+  // the centripetal term omega x (omega x r) = -omega^2 (r_x, r_y, 0).
+  Simulation spin(body(EarthModel::flat, Eigen::Vector3d(1000, 1500, 2000).asDiagonal()), nullptr,
+                  at_height(5000.0, {0, 0, 2.0}));
+  spin.advance_to(3.0, {});
+  const Eigen::Vector3d r = spin.params().pilot_head_b_m();  // (1, 0.5, -0.4)
+  CHECK((spin.state().f_head_b_mps2 - Eigen::Vector3d(-4.0 * r.x(), -4.0 * r.y(), 0.0)).norm() <
+        1e-8);
+  CHECK(spin.state().omega_dot_b_radps2.norm() < 1e-12);
+}
+
+TEST_CASE("rotating Earth: a body at rest relative to the Earth stays put and reads -g_local") {
+  const Geodetic where{45.0 * pi / 180.0, 10.0 * pi / 180.0, 500.0};
+  const Eigen::Vector3d g_ned = gravity_ned_at(where);
+  const AircraftParams p = body(EarthModel::wgs84, asymmetric);
+  InitialCondition ic;
+  ic.position = where;
+  ic.attitude = {0.0, 0.0, 0.7};
+  Simulation sim(p, std::make_shared<Support>(p.mass, g_ned), ic);
+  const Eigen::Vector3d start = sim.state().position_ecef_m;
+  for (int k = 1; k <= 4000; ++k) sim.advance_to(k * frame_s, {});
+  const AircraftState s = sim.state();
+  CHECK(s.t_s == doctest::Approx(100.0));
+  CHECK((s.position_ecef_m - start).norm() < 1e-3);
+  CHECK(s.v_ned_mps.norm() < 1e-5);
+  // The attitude relative to the local level frame does not change either.
+  CHECK(s.euler.yaw_rad == doctest::Approx(0.7).epsilon(1e-9));
+  CHECK(std::abs(s.euler.pitch_rad) < 1e-9);
+  // Specific force = -g_local in body axes; in a level frame nearly (0, 0, -g): the
+  // plumb line of the J2 field tilts from the ellipsoid normal by < 1e-5 rad.
+  const Eigen::Matrix3d r_bn = s.q_nb.toRotationMatrix().transpose();
+  CHECK((s.f_cg_b_mps2 + r_bn * g_ned).norm() < 1e-8);
+  CHECK(std::abs(s.f_cg_b_mps2.z() + g_ned.norm()) < 1e-9);
+  CHECK(std::hypot(s.f_cg_b_mps2.x(), s.f_cg_b_mps2.y()) < 1e-4);
+  // |g| matches Somigliana's surface value less the free-air gradient (3.086e-6 /s^2 per m).
+  CHECK(g_ned.norm() ==
+        doctest::Approx(wgs84::normal_gravity_somigliana(where.lat_rad) - 3.086e-6 * 500.0)
+            .epsilon(2e-5));
+  // The gyro reads the Earth's rotation.
+  CHECK(s.omega_b_radps.norm() == doctest::Approx(wgs84::omega_e).epsilon(1e-9));
+}
+
+TEST_CASE("rotating Earth: a body dropped from a tower lands east by the Coriolis amount") {
+  const double lat = 45.0 * pi / 180.0;
+  const double h = 300.0;
+  InitialCondition ic;
+  ic.position = {lat, 0.3, h};
+  EnvironmentSettings env;
+  env.ground_elevation_m = 0.0;
+  Simulation sim(body(EarthModel::wgs84, asymmetric), nullptr, ic, env);
+  const Eigen::Vector3d foot = geodetic_to_ecef({lat, 0.3, 0.0});
+  int frames = 0;
+  while (!sim.ground_impact() && frames < 1000) sim.advance_to(++frames * frame_s, {});
+  REQUIRE(sim.ground_impact());
+  const AircraftState s = sim.state();
+  CHECK(s.ground_impact);
+  CHECK(std::abs(s.height_agl_m) < 1e-6);
+  const double g = gravity_ned_at({lat, 0.3, h / 2}).norm();
+  CHECK(s.t_s == doctest::Approx(ref::drop_time_s(h, g)).epsilon(1e-4));
+  const Eigen::Vector3d offset_ned = ned_to_ecef(lat, 0.3).transpose() * (s.position_ecef_m - foot);
+  const double expected = ref::coriolis_east_deflection_m(s.t_s, g, wgs84::omega_e, lat);
+  MESSAGE("east deflection " << offset_ned.y() << " m, analytic " << expected << " m");
+  CHECK(expected == doctest::Approx(0.0805).epsilon(0.01));
+  CHECK(offset_ned.y() == doctest::Approx(expected).epsilon(0.01));
+  // The simulation stays stopped at the impact.
+  sim.advance_to(s.t_s + 1.0, {});
+  CHECK(sim.state().t_s == s.t_s);
+}
+
+TEST_CASE("torque-free asymmetric body conserves energy and inertial angular momentum") {
+  const Eigen::Vector3d w0(0.4, 1.1, -0.7);
+  for (const EarthModel earth : {EarthModel::flat, EarthModel::wgs84}) {
+    const AircraftParams p = body(earth, asymmetric, 1e-12);
+    InitialCondition ic;
+    ic.position = {0.3, -1.2, 8000.0};
+    ic.attitude = {0.2, -0.5, 2.0};
+    Simulation sim(p, nullptr, ic, no_ground());
+    // Give the body its rate w.r.t. inertial space directly.
+    RigidBodyState s0 = sim.rigid_body_state();
+    s0.omega_b_radps = w0;
+    sim.set_state(0.0, s0);
+    // Inertial axes: NED for the flat Earth; ECI = ECEF at t = 0 for the WGS-84 Earth.
+    auto inertial_momentum = [&](double t) {
+      const RigidBodyState& s = sim.rigid_body_state();
+      const Eigen::Matrix3d r_xb = rotation_from_wxyz(s.q_wxyz);
+      const Eigen::Vector3d h_b = ref::angular_momentum_b(p.mass.inertia_kgm2, s.omega_b_radps);
+      return earth == EarthModel::flat ? Eigen::Vector3d(r_xb * h_b)
+                                       : Eigen::Vector3d(eci_to_ecef(t).transpose() * r_xb * h_b);
+    };
+    const double e0 = ref::rotational_energy_j(p.mass.inertia_kgm2, w0);
+    const Eigen::Vector3d h0 = inertial_momentum(0.0);
+    double worst_e = 0.0;
+    double worst_h = 0.0;
+    double worst_hmag = 0.0;
+    for (int k = 1; k <= 4000; ++k) {
+      const double t = k * frame_s;
+      sim.advance_to(t, {});
+      const Eigen::Vector3d w = sim.rigid_body_state().omega_b_radps;
+      worst_e =
+          std::max(worst_e, std::abs(ref::rotational_energy_j(p.mass.inertia_kgm2, w) / e0 - 1));
+      worst_hmag = std::max(worst_hmag, std::abs((p.mass.inertia_kgm2 * w).norm() / h0.norm() - 1));
+      worst_h = std::max(worst_h, (inertial_momentum(t) - h0).norm() / h0.norm());
+    }
+    MESSAGE("energy " << worst_e << ", |h| " << worst_hmag << ", h_i " << worst_h);
+    CHECK(worst_e < 1e-9);
+    CHECK(worst_hmag < 1e-9);
+    CHECK(worst_h < 1e-8);
+  }
+}
+
+TEST_CASE("axisymmetric body: the transverse rate turns at (I3 - I) w3 / I") {
+  const Eigen::Vector3d w0(0.3, -0.2, 1.5);
+  const AircraftParams p = body(EarthModel::flat, Eigen::Vector3d(2.0, 2.0, 3.0).asDiagonal());
+  Simulation sim(p, nullptr, at_height(1000.0, w0), no_ground());
+  double worst = 0.0;
+  for (int k = 1; k <= 2000; ++k) {
+    sim.advance_to(k * frame_s, {});
+    worst = std::max(worst, (sim.rigid_body_state().omega_b_radps -
+                             ref::axisymmetric_rate(2.0, 3.0, w0, k * frame_s))
+                                .norm());
+  }
+  CHECK(worst < 1e-7);
+}
+
+TEST_CASE("Dzhanibekov: spin about the intermediate axis tumbles, about the major axis not") {
+  const Eigen::Matrix3d j = Eigen::Vector3d(1.0, 2.0, 3.0).asDiagonal();
+  auto run = [&](const Eigen::Vector3d& w0, int axis) {
+    Simulation sim(body(EarthModel::flat, j), nullptr, at_height(1000.0, w0), no_ground());
+    double lowest = w0[axis];
+    for (int k = 1; k <= 4000; ++k) {
+      sim.advance_to(k * frame_s, {});
+      lowest = std::min(lowest, sim.rigid_body_state().omega_b_radps[axis]);
+    }
+    return lowest / w0[axis];
+  };
+  // About y (intermediate), a 1e-3 disturbance grows until the spin reverses.
+  CHECK(run({1e-3, 2.0, 1e-3}, 1) < -0.99);
+  // About z (major) the same disturbance stays a wobble.
+  CHECK(run({1e-3, 1e-3, 2.0}, 2) > 0.9999);
+  // About x (minor) too.
+  CHECK(run({2.0, 1e-3, 1e-3}, 0) > 0.9999);
+}
+
+TEST_CASE("the derivative is Euler's equations in principal axes, whatever the tensor's axes") {
+  // J = R D R^T: in principal axes Euler's equations give D w' = -(w x D w); rotate back.
+  const Eigen::Matrix3d rot = rotation_from_euler({0.4, -0.3, 1.1});
+  const Eigen::Vector3d d(3.0, 5.0, 6.0);
+  AircraftParams p = body(EarthModel::flat, rot * d.asDiagonal() * rot.transpose());
+  RigidBodyState s;
+  s.omega_b_radps = {0.7, -1.3, 0.4};
+  const Eigen::Vector3d wp = rot.transpose() * s.omega_b_radps;  // principal components
+  const Eigen::Vector3d wdot_p((d[1] - d[2]) * wp[1] * wp[2] / d[0],
+                               (d[2] - d[0]) * wp[2] * wp[0] / d[1],
+                               (d[0] - d[1]) * wp[0] * wp[1] / d[2]);
+  const MotionEvaluation e = evaluate_motion(p, nullptr, {}, 0.0, s, {}, {}, {});
+  CHECK((e.rates.omega_dot_b_radps2 - rot * wdot_p).norm() < 1e-12);
+  // At rest, level, flat: dv/dt = (0, 0, g), the head reads nothing in free fall.
+  CHECK((evaluate_motion(p, nullptr, {}, 0.0, RigidBodyState{}, {}, {}, {}).rates.v_b_dot_mps2 -
+         Eigen::Vector3d(0, 0, 9.80665))
+            .norm() < 1e-15);
+}
+
+TEST_CASE("rotor angular momentum precesses the body: gyroscopic term of eq. 6.16") {
+  // A constant rotor momentum h along x and a body pitch rate q: the moment of eq. 6.16
+  // is -omega x h = -(0, q, 0) x (h, 0, 0) = (0, 0, q h), a yaw acceleration q h / Izz.
+  class Rotor : public ForceModel {
+   public:
+    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      Wrench w;
+      w.rotor_momentum_b_kgm2ps = {160.0, 0.0, 0.0};
+      return w;
+    }
+  };
+  const AircraftParams p = body(EarthModel::flat, Eigen::Vector3d(100, 200, 400).asDiagonal());
+  RigidBodyState s;
+  s.omega_b_radps = {0.0, 0.5, 0.0};
+  const Rotor rotor;
+  const MotionEvaluation e = evaluate_motion(p, &rotor, {}, 0.0, s, {}, {}, {});
+  CHECK(e.rates.omega_dot_b_radps2.z() == doctest::Approx(0.5 * 160.0 / 400.0));
+  CHECK(std::abs(e.rates.omega_dot_b_radps2.x()) < 1e-15);
+}
+
+TEST_CASE("wind and turbulence enter the air-relative velocity only") {
+  AircraftParams p = body(EarthModel::flat, asymmetric);
+  RigidBodyState s;
+  s.v_b_mps = {50.0, 0.0, 0.0};
+  Environment env;
+  env.wind_ned_mps = {-10.0, 5.0, 0.0};  // a head wind from the north, from the west
+  env.gust_b_mps = {0.0, 0.0, 1.5};
+  const FlightCondition c = flight_condition(p, env, 0.0, s);
+  CHECK((c.v_air_b_mps - Eigen::Vector3d(60.0, -5.0, -1.5)).norm() < 1e-12);
+  CHECK((c.v_ned_mps - Eigen::Vector3d(50.0, 0.0, 0.0)).norm() < 1e-12);
+}
+
+TEST_CASE("the integrator restarts only when the controls change, and reports its work") {
+  Simulation sim(body(EarthModel::flat, asymmetric), nullptr, at_height(1000.0, {0.1, 0.2, 0.3}));
+  const long initial = sim.stats().reinits;
+  for (int k = 1; k <= 40; ++k) sim.advance_to(k * frame_s, {});
+  CHECK(sim.stats().reinits == initial);
+  ControlInputs c;
+  c.elevator = 0.1;
+  sim.advance_to(41 * frame_s, c);
+  sim.advance_to(42 * frame_s, c);
+  CHECK(sim.stats().reinits == initial + 1);
+  CHECK(sim.stats().steps > 0);
+  CHECK(sim.stats().rhs_evaluations >= sim.stats().steps);
+}
+
+TEST_CASE("a force model's root lands a step on its event; failures become errors") {
+  // An event at 900 m height (as a wheel touching would be): one root return on the way
+  // down, and the fall itself is unchanged.
+  class Marker : public ForceModel {
+   public:
+    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      return {};
+    }
+    std::size_t root_count() const override { return 1; }
+    void roots(const FlightCondition& c, std::span<const double>,
+               std::span<double> g) const override {
+      g[0] = c.altitude_m - 900.0;
+    }
+  };
+  AircraftParams p = body(EarthModel::flat, asymmetric);
+  Simulation sim(p, std::make_shared<Marker>(), at_height(1000.0), no_ground());
+  sim.advance_to(20.0, {});
+  CHECK(sim.stats().root_returns == 1);
+  CHECK(sim.state().position.alt_m == doctest::Approx(1000.0 - 0.5 * 9.80665 * 400.0));
+
+  class Broken : public ForceModel {
+   public:
+    Wrench evaluate(const FlightCondition& c, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      if (c.t_s > 1.0) throw std::runtime_error("table lookup out of range");
+      return {};
+    }
+  };
+  Simulation broken(p, std::make_shared<Broken>(), at_height(1000.0));
+  CHECK_THROWS_WITH_AS(broken.advance_to(2.0, {}), doctest::Contains("table lookup out of range"),
+                       SundialsError);
+
+  class NotANumber : public ForceModel {
+   public:
+    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      Wrench w;
+      w.force_b_n.x() = NAN;
+      return w;
+    }
+  };
+  Simulation nan(p, std::make_shared<NotANumber>(), at_height(1000.0));
+  CHECK_THROWS_WITH_AS(nan.advance_to(1.0, {}), doctest::Contains("CVode"), SundialsError);
+}
+
+TEST_CASE("a force model's own states are integrated with the body") {
+  // One state x with dx/dt = -x / tau: a first-order lag like an engine's power.
+  class Lag : public ForceModel {
+   public:
+    std::size_t state_size() const override { return 1; }
+    void initial_state(const ControlInputs&, std::span<double> x) const override { x[0] = 1.0; }
+    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double> x,
+                    std::span<double> xdot) const override {
+      xdot[0] = -x[0] / 2.0;
+      return {};
+    }
+  };
+  Simulation sim(body(EarthModel::flat, asymmetric), std::make_shared<Lag>(), at_height(1000.0));
+  sim.advance_to(3.0, {});
+  CHECK(sim.model_state()[0] == doctest::Approx(std::exp(-1.5)).epsilon(1e-8));
+}
+
+TEST_CASE("a non-finite state is refused before it reaches the integrator") {
+  Simulation sim(body(EarthModel::flat, asymmetric), nullptr, at_height(100.0));
+  RigidBodyState s = sim.rigid_body_state();
+  s.v_b_mps.x() = NAN;
+  CHECK_THROWS_AS(sim.set_state(1.0, s), std::invalid_argument);
+  s = sim.rigid_body_state();
+  s.q_wxyz.setZero();
+  CHECK_THROWS_AS(sim.set_state(1.0, s), std::invalid_argument);
+  // The simulation is unchanged and still runs.
+  sim.advance_to(1.0, {});
+  CHECK(sim.state().position.alt_m == doctest::Approx(100.0 - 0.5 * 9.80665));
+}
