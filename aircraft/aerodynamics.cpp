@@ -282,6 +282,9 @@ AeroParams read_aero_params(const YamlMap& aerodynamics, const ReferenceGeometry
   } else {
     aerodynamics.fail("moment_axes", "must be body or stability (got '" + moment_axes + "')");
   }
+  if (aerodynamics.has("alpha_dot_time_constant_s")) {
+    p.alpha_dot_time_constant_s = aerodynamics.in_range("alpha_dot_time_constant_s", 1e-3, 1.0);
+  }
   const YamlMap coefficients = aerodynamics.map("coefficients");
   const bool body = p.force_axes == ForceAxes::body;
   const std::array<const char*, 6> names{

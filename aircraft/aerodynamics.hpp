@@ -96,6 +96,8 @@ struct AeroParams {
   MomentAxes moment_axes = MomentAxes::body;
   // Force coefficients in force_axes order (CX CY CZ, or CD CY CL), then Cl Cm Cn.
   std::array<std::vector<AeroTerm>, 6> coefficients;
+  // Alpha-dot is estimated as (alpha - alpha_f) / tau from a first-order filter state.
+  double alpha_dot_time_constant_s = 0.05;
   bool uses(AeroVariable v) const;
 };
 

@@ -71,6 +71,12 @@ class ForceModel {
   // Initial values of those states for the given controls (e.g. engine at the power the
   // throttle asks for, surfaces at their commands).
   virtual void initial_state(const ControlInputs& /*controls*/, std::span<double> /*x*/) const {}
+  // The same at a known flight condition, for states whose equilibrium depends on it
+  // (propeller speed at the current airspeed, an alpha-rate filter at the current alpha).
+  virtual void initial_state_at(const FlightCondition& /*condition*/, const ControlInputs& controls,
+                                std::span<double> x) const {
+    initial_state(controls, x);
+  }
 
   // Wrench about the CG, and the derivatives of the model's own states. Pure: no member
   // changes, so CVODE may call it at any trial point. x and xdot have state_size() items.

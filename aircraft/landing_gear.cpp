@@ -1,0 +1,118 @@
+#include "aircraft/landing_gear.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/units.hpp"
+
+namespace aw::aircraft {
+
+namespace {
+
+double smooth_sign(double x) {
+  return x / std::sqrt(1.0 + x * x);
+}
+
+}  // namespace
+
+double runway_roughness_m(const RunwayParams& r, double distance_m) {
+  if (r.roughness_amplitude_m == 0.0) return 0.0;
+  const double k = 2.0 * std::numbers::pi / r.roughness_wavelength_m;
+  return r.roughness_amplitude_m *
+         (std::sin(k * distance_m) + 0.5 * std::sin(k * distance_m / 0.37)) / 1.5;
+}
+
+double contact_height_m(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
+                        const Eigen::Vector3d& cg_m, double rolled_distance_m) {
+  const Eigen::Vector3d r_n = fc.r_nb * (c.position_m - cg_m);
+  const double ground = runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
+  return (fc.altitude_m - p.runway.elevation_m) - r_n.z() - ground;
+}
+
+GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
+                       const Eigen::Vector3d& cg_m, double rolled_distance_m) {
+  GearOutput out;
+  const double rudder = std::isfinite(u.rudder) ? std::clamp(u.rudder, -1.0, 1.0) : 0.0;
+  for (const ContactPoint& c : p.points) {
+    const double h = contact_height_m(p, c, fc, cg_m, rolled_distance_m);
+    if (h >= 0.0) continue;
+    const Eigen::Vector3d r_b = c.position_m - cg_m;
+    const Eigen::Vector3d v_n = fc.v_ned_mps + fc.r_nb * fc.omega_b_radps.cross(r_b);
+    const double normal = std::max(0.0, c.spring_npm * (-h) + c.damping_nspm * v_n.z());
+    if (normal == 0.0) continue;
+    ++out.points_in_contact;
+    // The wheel's heading in the runway plane. Steering turns the wheel the way the
+    // rudder pedal does: positive rudder (trailing edge left) yaws left, so the wheel
+    // turns left.
+    const double steer = -rudder * c.max_steer_rad;
+    const Eigen::Vector3d heading_n =
+        fc.r_nb * Eigen::Vector3d(std::cos(steer), std::sin(steer), 0.0);
+    Eigen::Vector3d along(heading_n.x(), heading_n.y(), 0.0);
+    Eigen::Vector3d force_n(0.0, 0.0, -normal);
+    const double along_norm = along.norm();
+    if (along_norm > 1e-6) {
+      along /= along_norm;
+      const Eigen::Vector3d across(-along.y(), along.x(), 0.0);
+      double brake = 0.0;
+      if (c.brake == BrakeGroup::left) brake = u.brake_left;
+      if (c.brake == BrakeGroup::right) brake = u.brake_right;
+      brake = std::isfinite(brake) ? std::clamp(brake, 0.0, 1.0) : 0.0;
+      const double mu_roll = c.rolling_friction + brake * (c.braking_friction - c.rolling_friction);
+      const double v_roll = v_n.dot(along);
+      const double v_side = v_n.dot(across);
+      force_n += -mu_roll * normal * smooth_sign(v_roll / p.slip_speed_mps) * along -
+                 c.side_friction * normal * smooth_sign(v_side / p.slip_speed_mps) * across;
+    }
+    const Eigen::Vector3d force_b = fc.r_nb.transpose() * force_n;
+    out.force_b_n += force_b;
+    out.moment_b_nm += r_b.cross(force_b);
+  }
+  return out;
+}
+
+GearParams read_gear_params(const YamlMap& gear) {
+  GearParams p;
+  p.slip_speed_mps = gear.positive("slip_speed_mps");
+  const YamlMap runway = gear.map("runway");
+  p.runway.elevation_m = runway.get<double>("elevation_m");
+  p.runway.roughness_amplitude_m = runway.get_or<double>("roughness_amplitude_m", 0.0);
+  if (p.runway.roughness_amplitude_m < 0.0 || p.runway.roughness_amplitude_m > 0.5) {
+    runway.fail("roughness_amplitude_m", "must lie in [0, 0.5]");
+  }
+  if (runway.has("roughness_wavelength_m")) {
+    p.runway.roughness_wavelength_m = runway.positive("roughness_wavelength_m");
+  }
+  runway.finish();
+  const YamlList contacts = gear.list("contacts");
+  if (contacts.size() < 3) gear.fail("contacts", "needs at least three contact points");
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const YamlMap m = contacts.map(i);
+    ContactPoint c;
+    c.name = m.get<std::string>("name");
+    const auto pos = m.array<3>("position_m");
+    c.position_m = Eigen::Vector3d(pos[0], pos[1], pos[2]);
+    c.spring_npm = m.positive("spring_npm");
+    c.damping_nspm = m.non_negative("damping_nspm");
+    c.rolling_friction = m.in_range("rolling_friction", 0.0, 2.0);
+    c.braking_friction = m.in_range("braking_friction", 0.0, 2.0);
+    c.side_friction = m.in_range("side_friction", 0.0, 2.0);
+    c.max_steer_rad = m.in_range("max_steer_deg", 0.0, 90.0) * units::deg;
+    const auto brake = m.get<std::string>("brake");
+    if (brake == "none") {
+      c.brake = BrakeGroup::none;
+    } else if (brake == "left") {
+      c.brake = BrakeGroup::left;
+    } else if (brake == "right") {
+      c.brake = BrakeGroup::right;
+    } else {
+      m.fail("brake", "must be none, left or right (got '" + brake + "')");
+    }
+    m.finish();
+    p.points.push_back(std::move(c));
+  }
+  gear.finish();
+  return p;
+}
+
+}  // namespace aw::aircraft

@@ -1,0 +1,73 @@
+// Landing gear and runway: each contact point is a spring-damper normal to a flat runway
+// with rolling, braking and side friction.
+//
+//   penetration d = -(h_cg - r_n,z - roughness),  r_n = R_nb (p - cg)
+//   N = max(0, k d + c d_dot)                    (no pull: the tyre never sticks)
+//   F_roll = -mu_x N s(v_roll / v_s),  mu_x = mu_roll + brake (mu_brake - mu_roll)
+//   F_side = -mu_side N s(v_side / v_s),  s(x) = x / sqrt(1 + x^2)
+// v_roll and v_side are the contact point's ground velocity along and across the wheel's
+// heading (steered by the rudder command on steerable wheels); v_s is the slip speed below
+// which friction fades to zero, keeping the equations smooth for the integrator.
+// Forces are summed in the runway (NED) frame, rotated to body axes, and their moments
+// taken about the CG (thesis eq. 6.20). Roughness adds a height profile along the rolled
+// distance: A (sin(2 pi s / L) + 0.5 sin(2 pi s / (0.37 L))) / 1.5. SI throughout.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "aircraft/force_model.hpp"
+#include "common/yaml_reader.hpp"
+
+namespace aw::aircraft {
+
+enum class BrakeGroup { none, left, right };
+
+struct ContactPoint {
+  std::string name;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // aircraft reference frame
+  double spring_npm = 0.0;
+  double damping_nspm = 0.0;
+  double rolling_friction = 0.02;
+  double braking_friction = 0.8;
+  double side_friction = 0.8;
+  double max_steer_rad = 0.0;  // nose-wheel steering at full rudder command
+  BrakeGroup brake = BrakeGroup::none;
+};
+
+struct RunwayParams {
+  double elevation_m = 0.0;
+  double roughness_amplitude_m = 0.0;
+  double roughness_wavelength_m = 10.0;
+};
+
+struct GearParams {
+  std::vector<ContactPoint> points;
+  double slip_speed_mps = 0.05;
+  RunwayParams runway;
+};
+
+struct GearOutput {
+  Eigen::Vector3d force_b_n = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment_b_nm = Eigen::Vector3d::Zero();  // about the CG
+  int points_in_contact = 0;
+};
+
+// Height of the runway surface above its elevation at a rolled distance.
+double runway_roughness_m(const RunwayParams& r, double distance_m);
+
+// Height of each contact point above the runway surface (negative: pressed in).
+double contact_height_m(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
+                        const Eigen::Vector3d& cg_m, double rolled_distance_m);
+
+GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
+                       const Eigen::Vector3d& cg_m, double rolled_distance_m);
+
+// Reads `gear: {slip_speed_mps, runway: {elevation_m, [roughness_amplitude_m,
+// roughness_wavelength_m]}, contacts: [...]}`; at least three contact points.
+GearParams read_gear_params(const YamlMap& gear);
+
+}  // namespace aw::aircraft

@@ -1,0 +1,110 @@
+// The assembled force model against published results: the F-16 at the textbook's
+// level-flight trims (Stevens & Lewis Table 3.6-2) balances its weight and pitching
+// moment; bad files never yield a model.
+#include "aircraft/airframe.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "common/units.hpp"
+
+using namespace aw::aircraft;
+namespace units = aw::units;
+
+namespace {
+
+const std::string f16_file = std::string(AW_SOURCE_DIR) + "/data/aircraft/f16.yaml";
+
+Eigen::Vector3d cg_of(const aw::YamlMap& root) {
+  const auto cg = root.map("mass").array<3>("cg_m");
+  return {cg[0], cg[1], cg[2]};
+}
+
+// Stevens & Lewis air data at sea level: rho = 2.377e-3 slug/ft^3, T = 519 R.
+AirState textbook_sea_level() {
+  AirState a;
+  a.density_kgpm3 = 2.377e-3 * units::slug / (units::ft * units::ft * units::ft);
+  a.temperature_k = 519.0 * 5.0 / 9.0;
+  a.speed_of_sound_mps = std::sqrt(1.4 * 1716.3 * 519.0) * units::ft;
+  return a;
+}
+
+struct Trim {
+  double vt_fps, throttle, alpha_deg, elevator_deg;
+};
+
+}  // namespace
+
+TEST_CASE("the F-16 at the textbook's level-flight trims balances weight and pitching moment") {
+  const auto root = aw::YamlMap::load_file(f16_file);
+  const Airframe f16(read_airframe_params(root, cg_of(root)));
+  const double weight_n = 20490.45 * units::lbf;
+  const double qsc_unit = 300.0 * units::ft * units::ft * 11.32 * units::ft;
+  // Table 3.6-2 (xcg = 0.35 c, sea level), printed to three significant figures.
+  const std::vector<Trim> trims{
+      {130, 0.816, 45.6, 20.1},    {140, 0.736, 40.3, -1.36},   {150, 0.619, 34.6, 0.173},
+      {170, 0.464, 27.2, 0.621},   {200, 0.287, 19.7, 0.723},   {260, 0.148, 11.6, -0.090},
+      {300, 0.122, 8.49, -0.591},  {350, 0.107, 5.87, -0.539},  {400, 0.108, 4.16, -0.591},
+      {440, 0.113, 3.19, -0.671},  {500, 0.137, 2.14, -0.756},  {540, 0.160, 1.63, -0.798},
+      {600, 0.200, 1.04, -0.846},  {640, 0.230, 0.742, -0.871}, {700, 0.282, 0.382, -0.900},
+      {800, 0.378, -0.045, -0.943}};
+  for (const Trim& t : trims) {
+    CAPTURE(t.vt_fps);
+    const double alpha = t.alpha_deg * units::deg;
+    const double v = t.vt_fps * units::ft;
+    FlightCondition fc;
+    fc.air = textbook_sea_level();
+    fc.v_air_b_mps = v * Eigen::Vector3d(std::cos(alpha), 0.0, std::sin(alpha));
+    ControlInputs u;
+    u.throttle = t.throttle;
+    u.elevator = t.elevator_deg / 25.0;
+    std::vector<double> x(f16.state_size()), xdot(f16.state_size());
+    f16.initial_state_at(fc, u, x);
+    const Wrench w = f16.evaluate(fc, u, x, xdot);
+    // Level flight, theta = alpha: body-axis weight (-W sin(theta), 0, W cos(theta)).
+    const Eigen::Vector3d residual =
+        w.force_b_n + weight_n * Eigen::Vector3d(-std::sin(alpha), 0.0, std::cos(alpha));
+    CHECK(std::abs(residual.x()) < 3e-3 * weight_n);
+    CHECK(std::abs(residual.z()) < 3e-3 * weight_n);
+    const double qbar = 0.5 * fc.air.density_kgpm3 * v * v;
+    CHECK(std::abs(w.moment_b_nm.y() / (qbar * qsc_unit)) < 3e-4);  // Cm
+    CHECK(w.force_b_n.y() == doctest::Approx(0.0).scale(1.0));
+    CHECK(xdot[f16.jet_state(0)] == doctest::Approx(0.0).scale(1.0));  // engine settled
+  }
+}
+
+TEST_CASE("the F-16 carries the textbook's engine angular momentum") {
+  const auto root = aw::YamlMap::load_file(f16_file);
+  const Airframe f16(read_airframe_params(root, cg_of(root)));
+  FlightCondition fc;
+  std::vector<double> x(f16.state_size()), xdot(f16.state_size());
+  const Wrench w = f16.evaluate(fc, ControlInputs{}, x, xdot);
+  CHECK(w.rotor_momentum_b_kgm2ps.x() ==
+        doctest::Approx(160.0 * units::slug * units::ft * units::ft));
+}
+
+TEST_CASE("a file that fails validation yields no force model") {
+  const auto root = aw::YamlMap::load_file(f16_file);
+  std::string text;
+  {
+    std::ifstream in(f16_file);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  // Break the last table of the file (a thrust row) by removing one number.
+  const std::size_t at = text.rfind("[2500, 2600, 2835, 3215, 3950, 5057]");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, 36, "[2500, 2600, 2835, 3215, 3950]");
+  const auto broken = aw::YamlMap::load_string(text, "f16-broken.yaml");
+  std::unique_ptr<ForceModel> model;
+  CHECK_THROWS_WITH_AS(model = read_force_model(broken, cg_of(root)),
+                       doctest::Contains("f16-broken.yaml:"), aw::YamlError);
+  CHECK_THROWS_WITH_AS(read_force_model(broken, cg_of(root)),
+                       doctest::Contains("propulsion.engines[0].thrust.max.thrust_lbf[5]"),
+                       aw::YamlError);
+  CHECK(model == nullptr);
+}
