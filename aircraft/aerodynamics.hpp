@@ -50,7 +50,7 @@ enum class AeroVariable : std::size_t {
   mach,
   altitude_m,
   height_agl_m,
-  height_agl_over_span,  // ground-effect parameter h / b
+  height_agl_over_span,  // ground effect: aerodynamic reference point's height / span
   count
 };
 inline constexpr std::size_t aero_variable_count = static_cast<std::size_t>(AeroVariable::count);

@@ -126,7 +126,10 @@ AirframeOutputs Airframe::outputs(const FlightCondition& fc, const ControlInputs
   in[V::mach] = v / fc.air.speed_of_sound_mps;
   in[V::altitude_m] = fc.altitude_m;
   in[V::height_agl_m] = fc.height_agl_m;
-  in[V::height_agl_over_span] = fc.height_agl_m / ref.span_m;
+  // Ground effect is a function of the wing's height: that of the aerodynamic reference
+  // point, not the CG's.
+  const double h_ref_m = fc.height_agl_m - (fc.r_nb * (ref.aero_reference_m - p_.cg_m)).z();
+  in[V::height_agl_over_span] = h_ref_m / ref.span_m;
 
   // Aerodynamics about the reference point, moved to the CG (thesis eq. 6.20).
   out.coefficients = evaluate_coefficients(p_.aero, in);

@@ -266,3 +266,53 @@ TEST_CASE("bad aerodynamic data names file, line and key") {
   CHECK_THROWS_WITH_AS(load("force_axes: bodyish\nmoment_axes: body\ncoefficients: {}\n"),
                        doctest::Contains("bad.yaml:1: force_axes"), aw::YamlError);
 }
+
+TEST_CASE("C172P coefficients equal hand computations from JSBSim's c172p.xml tables") {
+  const auto root =
+      aw::YamlMap::load_file(std::string(AW_SOURCE_DIR) + "/data/aircraft/c172p.yaml");
+  const AeroParams c172 =
+      read_aero_params(root.map("aerodynamics"), read_reference_geometry(root.map("reference")));
+  CHECK(c172.force_axes == ForceAxes::wind);
+  AeroInputs in;
+  in[AeroVariable::alpha_rad] = 0.15;
+  in[AeroVariable::beta_rad] = 0.1;
+  in[AeroVariable::flaps_deg] = 15.0;
+  in[AeroVariable::elevator_rad] = 0.05;
+  in[AeroVariable::aileron_rad] = 0.02;
+  in[AeroVariable::rudder_rad] = -0.03;
+  in[AeroVariable::p_hat] = 0.01;
+  in[AeroVariable::q_hat] = 0.02;
+  in[AeroVariable::r_hat] = -0.01;
+  in[AeroVariable::height_agl_over_span] = 5.0;  // out of ground effect: k = 1
+  const double tb = 0.1 / 0.349;                 // beta between 0 and 0.349 rad
+  const double ta = (0.15 - 0.1396) / (0.1571 - 0.1396);
+  // CD = CDo + CDDf(15) + CDwbh(0.15, 15) + 0.06 |de| + 0.17 |beta|
+  const double cdwbh = (0.1232 + 0.1442) / 2 + ta * ((0.1353 + 0.1573) / 2 - (0.1232 + 0.1442) / 2);
+  const double cd = 0.027 + (0.007 + 0.012) / 2 + cdwbh + 0.06 * 0.05 + 0.17 * 0.1;
+  // CY = CYb(beta, 15) + 0.187 dr + p_hat CYp(alpha clamped at 0.094, 15) + r_hat CYr(...)
+  const double cy = tb * (-0.137 - 0.106) / 2 + 0.187 * -0.03 + 0.01 * (-0.145 - 0.231) / 2 +
+                    -0.01 * (0.267 + 0.215) / 2;
+  // CL = CLwbh(0.15) + CLDf(15) + 0.43 de + 3.9 q_hat
+  const double cl = (1.02 + 1.08) / 2 + (0.2 + 0.3) / 2 + 0.43 * 0.05 + 3.9 * 0.02;
+  // Cl = Clb(beta) - 0.484 p_hat + r_hat Clr(0.094, 15) - 0.229 da + 0.0147 dr
+  const double roll =
+      tb * -0.0322 - 0.484 * 0.01 + -0.01 * (0.1869 + 0.2317) / 2 - 0.229 * 0.02 + 0.0147 * -0.03;
+  // Cm = 0.1 - 1.8 alpha - 12.4 q_hat - 1.122 de + Cmdf(15)
+  const double pitch = 0.1 - 1.8 * 0.15 - 12.4 * 0.02 - 1.122 * 0.05 + (-0.0654 - 0.0981) / 2;
+  // Cn = Cnb(beta) - 0.0278 p_hat - 0.0937 r_hat + 0.0053 da - 0.043 dr
+  const double yaw = tb * 0.0205 - 0.0278 * 0.01 - 0.0937 * -0.01 + 0.0053 * 0.02 - 0.043 * -0.03;
+  const AeroCoefficients c = evaluate_coefficients(c172, in);
+  CHECK(c.c[0] == doctest::Approx(cd).epsilon(1e-9));
+  CHECK(c.c[1] == doctest::Approx(cy).epsilon(1e-9));
+  CHECK(c.c[2] == doctest::Approx(cl).epsilon(1e-9));
+  CHECK(c.c[3] == doctest::Approx(roll).epsilon(1e-9));
+  CHECK(c.c[4] == doctest::Approx(pitch).epsilon(1e-9));
+  CHECK(c.c[5] == doctest::Approx(yaw).epsilon(1e-9));
+
+  // In ground effect at h/b = 0.15: kCLge = 1.09 scales CLwbh and CLDf, kCDge = 0.629
+  // scales CDwbh and CDDf.
+  in[AeroVariable::height_agl_over_span] = 0.15;
+  const AeroCoefficients g = evaluate_coefficients(c172, in);
+  CHECK(g.c[2] - c.c[2] == doctest::Approx(0.09 * ((1.02 + 1.08) / 2 + 0.25)).epsilon(1e-9));
+  CHECK(g.c[0] - c.c[0] == doctest::Approx(-0.371 * (cdwbh + 0.0095)).epsilon(1e-9));
+}

@@ -103,3 +103,104 @@ TEST_CASE("bad engine data names file, line and key") {
       doctest::Contains("engine.yaml:3: engines[0].type: must be 'jet' or 'piston'"),
       aw::YamlError);
 }
+
+namespace {
+
+const std::string c172_file = std::string(AW_SOURCE_DIR) + "/data/aircraft/c172p.yaml";
+
+PistonEngineParams c172_engine() {
+  const auto root = aw::YamlMap::load_file(c172_file);
+  return read_propulsion_params(root.map("propulsion")).pistons.at(0);
+}
+
+}  // namespace
+
+TEST_CASE("static propeller: torque balance and thrust in closed form from the table ends") {
+  // At V = 0 the advance ratio is 0: C_T = 0.073 and C_P = 0.066 (prop_75in2f.xml, J = 0).
+  // Full throttle at sea level, constant torque Q = P_max / omega_rated; balance with
+  // Q = C_P rho n^2 D^5 / (2 pi) gives n; then T = C_T rho n^2 D^4.
+  const PistonEngineParams e = c172_engine();
+  const double rho = 1.225;
+  const double d = 75.0 * units::inch;
+  CHECK(e.max_power_w == doctest::Approx(160.0 * 745.69987));  // 160 hp
+  CHECK(e.rated_speed_radps == doctest::Approx(2700.0 * 2.0 * std::numbers::pi / 60.0));
+  const double q_engine = e.max_power_w / e.rated_speed_radps;
+  const double n2 = q_engine * 2.0 * std::numbers::pi / (0.066 * rho * std::pow(d, 5));
+  const double omega = 2.0 * std::numbers::pi * std::sqrt(n2);
+  const PropellerOutput at = piston_propeller(e, 1.0, rho, 0.0, omega);
+  CHECK(at.engine_torque_nm == doctest::Approx(q_engine));
+  CHECK(at.speed_rate_radps2 ==
+        doctest::Approx(0.0).epsilon(1e-9).scale(q_engine / e.propeller.inertia_kgm2));
+  CHECK(at.thrust_n == doctest::Approx(0.073 * rho * n2 * std::pow(d, 4)));
+  // The model's own equilibrium search finds the same speed.
+  const auto root = aw::YamlMap::load_file(c172_file);
+  const auto cg = root.map("mass").array<3>("cg_m");
+  const Airframe c172(read_airframe_params(root, {cg[0], cg[1], cg[2]}));
+  std::vector<double> x(c172.state_size());
+  ControlInputs u;
+  u.throttle = 1.0;
+  c172.initial_state_at(FlightCondition{}, u, x);
+  CHECK(x[c172.propeller_state(0)] == doctest::Approx(omega).epsilon(1e-9));
+}
+
+TEST_CASE("propeller spin-up from rest follows omega_inf tanh(t sqrt(Q k) / I)") {
+  // At V = 0, I dw/dt = Q - k w^2 with k = C_P rho D^5 / (8 pi^3): a Riccati equation.
+  const PistonEngineParams e = c172_engine();
+  const double rho = 1.225;
+  const double d = e.propeller.diameter_m;
+  const double q = piston_propeller(e, 1.0, rho, 0.0, 0.0).engine_torque_nm;
+  const double k = 0.066 * rho * std::pow(d, 5) / (8.0 * std::pow(std::numbers::pi, 3));
+  const double inertia = e.propeller.inertia_kgm2;
+  double w = 0.0;
+  const double dt = 1e-4;
+  auto f = [&](double y) { return piston_propeller(e, 1.0, rho, 0.0, y).speed_rate_radps2; };
+  for (int i = 0; i < 5000; ++i) {  // RK4 to 0.5 s
+    const double k1 = f(w), k2 = f(w + 0.5 * dt * k1), k3 = f(w + 0.5 * dt * k2),
+                 k4 = f(w + dt * k3);
+    w += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  const double w_inf = std::sqrt(q / k);
+  CHECK(w == doctest::Approx(w_inf * std::tanh(0.5 * std::sqrt(q * k) / inertia)).epsilon(1e-6));
+}
+
+TEST_CASE("engine power falls with density by the Gagg-Ferrar law and rises with throttle") {
+  const PistonEngineParams e = c172_engine();
+  const double rated = e.rated_speed_radps;
+  const double full = piston_shaft_power_w(e, 1.0, 1.225, rated);
+  CHECK(full == doctest::Approx(160.0 * 745.69987));
+  CHECK(piston_shaft_power_w(e, 1.0, 0.6125, rated) / full == doctest::Approx(0.5 - 0.5 / 7.55));
+  CHECK(piston_shaft_power_w(e, 0.0, 1.225, rated) / full == doctest::Approx(0.1));
+  CHECK(piston_shaft_power_w(e, std::nan(""), 1.225, rated) / full == doctest::Approx(0.1));
+}
+
+TEST_CASE("a clockwise propeller rolls the airframe left and carries I omega along the shaft") {
+  const auto root = aw::YamlMap::load_file(c172_file);
+  const auto cg = root.map("mass").array<3>("cg_m");
+  const Eigen::Vector3d cg_m(cg[0], cg[1], cg[2]);
+  AirframeParams p = read_airframe_params(root, cg_m);
+  p.gear.reset();
+  const PistonEngineParams e = p.propulsion.pistons.at(0);
+  const Airframe with_engine(p);
+  p.propulsion.pistons.clear();
+  const Airframe without_engine(p);
+  FlightCondition fc;
+  fc.v_air_b_mps = Eigen::Vector3d(40.0, 0.0, 2.0);
+  ControlInputs u;
+  u.throttle = 0.8;
+  std::vector<double> x(with_engine.state_size()), xdot(x.size());
+  with_engine.initial_state_at(fc, u, x);
+  const double omega = x[with_engine.propeller_state(0)];
+  std::vector<double> x0(without_engine.state_size()), xdot0(x0.size());
+  without_engine.initial_state_at(fc, u, x0);
+  const Wrench a = with_engine.evaluate(fc, u, x, xdot);
+  const Wrench b = without_engine.evaluate(fc, u, x0, xdot0);
+  const PropellerOutput prop = piston_propeller(e, 0.8, 1.225, 40.0, omega);
+  const Eigen::Vector3d thrust = prop.thrust_n * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d expected_moment = (e.thrust_line.position_m - cg_m).cross(thrust) -
+                                          prop.engine_torque_nm * Eigen::Vector3d::UnitX();
+  CHECK((a.force_b_n - b.force_b_n - thrust).norm() == doctest::Approx(0.0).scale(1.0));
+  CHECK((a.moment_b_nm - b.moment_b_nm - expected_moment).norm() ==
+        doctest::Approx(0.0).scale(1.0));
+  CHECK(a.moment_b_nm.x() - b.moment_b_nm.x() < 0.0);
+  CHECK(a.rotor_momentum_b_kgm2ps.x() == doctest::Approx(e.propeller.inertia_kgm2 * omega));
+}
