@@ -108,3 +108,61 @@ TEST_CASE("a file that fails validation yields no force model") {
                        aw::YamlError);
   CHECK(model == nullptr);
 }
+
+TEST_CASE("every aircraft data file builds a force model") {
+  for (const char* name : {"f16", "c172p", "sportstar"}) {
+    CAPTURE(name);
+    const auto root =
+        aw::YamlMap::load_file(std::string(AW_SOURCE_DIR) + "/data/aircraft/" + name + ".yaml");
+    std::unique_ptr<ForceModel> model;
+    CHECK_NOTHROW(model = read_force_model(root, cg_of(root)));
+    REQUIRE(model != nullptr);
+    // At rest in still air, high above the ground, nothing but thrust acts.
+    FlightCondition fc;
+    fc.altitude_m = fc.height_agl_m = 1000.0;
+    std::vector<double> x(model->state_size()), xdot(model->state_size());
+    model->initial_state_at(fc, ControlInputs{}, x);
+    const Wrench w = model->evaluate(fc, ControlInputs{}, x, xdot);
+    CHECK(w.force_b_n.allFinite());
+    CHECK(w.force_b_n.y() == doctest::Approx(0.0).scale(1.0));
+  }
+}
+
+TEST_CASE("the SportStar estimate: its polar is CD0 + k CL^2 and it is statically stable") {
+  const auto root =
+      aw::YamlMap::load_file(std::string(AW_SOURCE_DIR) + "/data/aircraft/sportstar.yaml");
+  const Airframe s(read_airframe_params(root, cg_of(root)));
+  // The lift table (stated in the file) between its breakpoints, flaps up, out of ground
+  // effect; the file's derivation: CD0 = 0.028, k = 0.054, so (L/D)max = 1/(2 sqrt(k CD0)).
+  const std::vector<double> alpha_deg{-10, -5, 0, 5, 10, 13};
+  const std::vector<double> cl_table{-0.600, -0.171, 0.257, 0.686, 1.114, 1.372};
+  auto coefficients_at = [&](double a_deg) {
+    FlightCondition fc;
+    fc.altitude_m = fc.height_agl_m = 1000.0;
+    const double a = a_deg * units::deg;
+    fc.v_air_b_mps = 50.0 * Eigen::Vector3d(std::cos(a), 0.0, std::sin(a));
+    std::vector<double> x(s.state_size()), xdot(s.state_size());
+    s.initial_state_at(fc, ControlInputs{}, x);
+    return s.outputs(fc, ControlInputs{}, x, xdot);
+  };
+  double best = 0.0;
+  for (double a = -4.0; a <= 12.0; a += 0.25) {
+    const auto out = coefficients_at(a);
+    std::size_t i = 0;
+    while (alpha_deg[i + 1] < a) ++i;
+    const double cl = cl_table[i] + (cl_table[i + 1] - cl_table[i]) * (a - alpha_deg[i]) /
+                                        (alpha_deg[i + 1] - alpha_deg[i]);
+    CHECK(out.coefficients.c[2] == doctest::Approx(cl));
+    CHECK(out.coefficients.c[0] == doctest::Approx(0.028 + 0.054 * cl * cl));
+    best = std::max(best, out.coefficients.c[2] / out.coefficients.c[0]);
+  }
+  CHECK(best == doctest::Approx(1.0 / (2.0 * std::sqrt(0.054 * 0.028))).epsilon(2e-3));
+  // Static stability about the CG: dCm/dCL < 0 (a neutral point behind the CG).
+  const auto lo = coefficients_at(2.0);
+  const auto hi = coefficients_at(6.0);
+  const double qsc = lo.qbar_pa * 10.578 * 1.23;
+  const double dcm = (hi.total.moment_b_nm.y() - lo.total.moment_b_nm.y()) / qsc;
+  const double dcl = hi.coefficients.c[2] - lo.coefficients.c[2];
+  CHECK(dcm / dcl < -0.05);
+  CHECK(dcm / dcl > -0.25);
+}
