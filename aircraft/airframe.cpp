@@ -151,7 +151,7 @@ AirframeOutputs Airframe::outputs(const FlightCondition& fc, const ControlInputs
     total.force_b_n += f;
     total.moment_b_nm += (e.thrust_line.position_m - p_.cg_m).cross(f);
     total.rotor_momentum_b_kgm2ps += e.rotor_momentum_b_kgm2ps;
-    out.thrust_n.push_back(thrust);
+    out.thrust_n[i] = thrust;
   }
   for (std::size_t i = 0; i < p_.propulsion.pistons.size(); ++i) {
     const PistonEngineParams& e = p_.propulsion.pistons[i];
@@ -167,8 +167,8 @@ AirframeOutputs Airframe::outputs(const FlightCondition& fc, const ControlInputs
                          e.propeller.sense * prop.engine_torque_nm * d;
     total.rotor_momentum_b_kgm2ps +=
         e.propeller.sense * e.propeller.inertia_kgm2 * std::max(0.0, x[s]) * d;
-    out.thrust_n.push_back(prop.thrust_n);
-    out.engine_rpm.push_back(x[s] * 60.0 / (2.0 * std::numbers::pi));
+    out.thrust_n[p_.propulsion.jets.size() + i] = prop.thrust_n;
+    out.engine_rpm[i] = x[s] * 60.0 / (2.0 * std::numbers::pi);
   }
 
   // Landing gear.

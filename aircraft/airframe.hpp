@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -42,8 +43,9 @@ struct AirframeOutputs {
   AirAngles air;
   double qbar_pa = 0.0;
   SurfaceDeflections surfaces;
-  std::vector<double> thrust_n;    // jets then pistons
-  std::vector<double> engine_rpm;  // pistons
+  // Fixed-size so that evaluate() never allocates (it runs in every RHS call).
+  std::array<double, max_engines> thrust_n{};    // jets then pistons
+  std::array<double, max_engines> engine_rpm{};  // pistons
   GearOutput gear;
 };
 

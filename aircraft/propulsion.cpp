@@ -159,6 +159,9 @@ PistonEngineParams read_piston(const YamlMap& e) {
 PropulsionParams read_propulsion_params(const YamlMap& propulsion) {
   PropulsionParams out;
   const YamlList engines = propulsion.list("engines");
+  if (engines.size() > max_engines) {
+    propulsion.fail("engines", "at most " + std::to_string(max_engines) + " engines");
+  }
   for (std::size_t i = 0; i < engines.size(); ++i) {
     const YamlMap e = engines.map(i);
     const auto type = e.get<std::string>("type");

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -83,12 +84,14 @@ double piston_shaft_power_w(const PistonEngineParams& p, double throttle, double
 PropellerOutput piston_propeller(const PistonEngineParams& p, double throttle, double density_kgpm3,
                                  double axial_speed_mps, double speed_radps);
 
+inline constexpr std::size_t max_engines = 4;
+
 struct PropulsionParams {
   std::vector<JetEngineParams> jets;
   std::vector<PistonEngineParams> pistons;
 };
 
-// Reads `propulsion: {engines: [...]}`; each engine has `type: jet | piston`.
+// Reads `propulsion: {engines: [...]}`, at most max_engines, each `type: jet | piston`.
 PropulsionParams read_propulsion_params(const YamlMap& propulsion);
 ThrustLine read_thrust_line(const YamlMap& line);
 
