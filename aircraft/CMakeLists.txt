@@ -4,7 +4,7 @@ aw_add_library(aircraft
     aircraft_params.cpp equations_of_motion.cpp aircraft_state.cpp cvode_handles.cpp
     simulation.cpp turbulence.cpp
     tables.cpp aerodynamics.cpp propulsion.cpp controls.cpp landing_gear.cpp airframe.cpp
-    modes.cpp newton_solver.cpp
+    modes.cpp newton_solver.cpp trim.cpp
   DEPS aeroworks::common Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::kinsol_shared
        SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
        SUNDIALS::sunmatrixdense_shared)

@@ -132,7 +132,8 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
 
 Simulation::~Simulation() = default;
 
-RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
+RigidBodyState rigid_body_state_from(const AircraftParams& params,
+                                     const InitialCondition& initial) {
   const Geodetic& p = initial.position;
   const Eigen::Quaterniond q_nb = quaternion_from_euler(initial.attitude);
   const Eigen::Matrix3d r_nb = q_nb.toRotationMatrix();
@@ -140,7 +141,7 @@ RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
   s.v_b_mps = initial.velocity_axes == InitialCondition::VelocityAxes::ned
                   ? Eigen::Vector3d(r_nb.transpose() * initial.velocity_mps)
                   : initial.velocity_mps;
-  if (params_.earth.model == EarthModel::flat) {
+  if (params.earth.model == EarthModel::flat) {
     s.position_m = {0.0, 0.0, -p.alt_m};  // the origin is below the start point, at height 0
     s.q_wxyz = {q_nb.w(), q_nb.x(), q_nb.y(), q_nb.z()};
     s.omega_b_radps = initial.omega_b_radps;
@@ -153,6 +154,10 @@ RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
     s.omega_b_radps = initial.omega_b_radps + (r_en * r_nb).transpose() * earth_rate_ecef_radps();
   }
   return s;
+}
+
+RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
+  return rigid_body_state_from(params_, initial);
 }
 
 void Simulation::set_initial_condition(const InitialCondition& initial, double t_s) {

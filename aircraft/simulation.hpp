@@ -45,6 +45,10 @@ struct InitialCondition {
   Eigen::Vector3d omega_b_radps = Eigen::Vector3d::Zero();  // body rate w.r.t. the Earth
 };
 
+// The rigid-body state an initial condition describes, in the aircraft's Earth model (the
+// flat-Earth origin lies at height 0 below the initial position).
+RigidBodyState rigid_body_state_from(const AircraftParams& params, const InitialCondition& initial);
+
 struct EnvironmentSettings {
   Eigen::Vector3d wind_ned_mps = Eigen::Vector3d::Zero();
   TurbulenceParams turbulence;

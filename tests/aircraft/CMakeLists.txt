@@ -5,5 +5,5 @@ aw_add_test_suite(aircraft
     test_aircraft_params.cpp test_turbulence.cpp test_simulation.cpp
     test_tables.cpp test_aerodynamics.cpp test_airframe.cpp test_propulsion.cpp
     test_controls.cpp test_landing_gear.cpp
-    test_modes.cpp test_newton_solver.cpp
+    test_modes.cpp test_newton_solver.cpp test_trim.cpp
   DEPS aeroworks::aircraft)

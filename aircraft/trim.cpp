@@ -1,0 +1,441 @@
+#include "aircraft/trim.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "aircraft/airframe.hpp"
+#include "aircraft/attitude.hpp"
+#include "aircraft/earth_frames.hpp"
+#include "aircraft/equations_of_motion.hpp"
+#include "aircraft/newton_solver.hpp"
+#include "common/units.hpp"
+
+namespace aw::aircraft {
+namespace {
+
+// The unknowns a trim solves for, in the order they sit in the solver's vector.
+enum class Unknown { alpha, theta, throttle, elevator, phi, beta, aileron, rudder, altitude };
+
+struct Formulation {
+  std::vector<Unknown> unknowns;
+  bool gamma_constraint = false;  // the flight-path residual is part of the system
+  bool lateral = false;           // v, p, r residuals are part of the system
+};
+
+Formulation formulate(const TrimTarget& t) {
+  Formulation f;
+  if (t.kind == TrimKind::ground) {
+    f.unknowns = {Unknown::altitude, Unknown::theta, Unknown::phi};
+    return f;
+  }
+  f.unknowns = {Unknown::alpha, Unknown::theta, Unknown::elevator};
+  if (!t.throttle) {
+    f.unknowns.push_back(Unknown::throttle);
+    f.gamma_constraint = true;
+  }
+  f.lateral = true;
+  // Straight flight and pull-ups hold the wings level and solve sideslip; turns hold zero
+  // sideslip (coordinated) and solve the bank; a sideslip trim holds its beta.
+  const bool bank_solved = t.kind == TrimKind::turn || t.kind == TrimKind::sideslip;
+  f.unknowns.push_back(bank_solved ? Unknown::phi : Unknown::beta);
+  f.unknowns.push_back(Unknown::aileron);
+  f.unknowns.push_back(Unknown::rudder);
+  return f;
+}
+
+double typical(Unknown u) {
+  switch (u) {
+    case Unknown::alpha:
+    case Unknown::theta:
+    case Unknown::beta: return 0.1;
+    case Unknown::phi: return 0.5;
+    case Unknown::throttle:
+    case Unknown::elevator:
+    case Unknown::aileron:
+    case Unknown::rudder: return 0.5;
+    case Unknown::altitude: return 0.1;
+  }
+  return 1.0;
+}
+
+// A point of the search: every quantity that defines the candidate state.
+struct Candidate {
+  double alpha = 0.05, beta = 0.0, theta = 0.05, phi = 0.0, altitude = 0.0;
+  ControlInputs controls;
+};
+
+Candidate from_vector(const Formulation& f, const Candidate& base, const Eigen::VectorXd& x) {
+  Candidate c = base;
+  for (std::size_t i = 0; i < f.unknowns.size(); ++i) {
+    const double v = x[static_cast<Eigen::Index>(i)];
+    switch (f.unknowns[i]) {
+      case Unknown::alpha: c.alpha = v; break;
+      case Unknown::theta: c.theta = v; break;
+      case Unknown::throttle: c.controls.throttle = v; break;
+      case Unknown::elevator: c.controls.elevator = v; break;
+      case Unknown::phi: c.phi = v; break;
+      case Unknown::beta: c.beta = v; break;
+      case Unknown::aileron: c.controls.aileron = v; break;
+      case Unknown::rudder: c.controls.rudder = v; break;
+      case Unknown::altitude: c.altitude = v; break;
+    }
+  }
+  return c;
+}
+
+Eigen::VectorXd to_vector(const Formulation& f, const Candidate& c) {
+  Eigen::VectorXd x(static_cast<Eigen::Index>(f.unknowns.size()));
+  for (std::size_t i = 0; i < f.unknowns.size(); ++i) {
+    double v = 0.0;
+    switch (f.unknowns[i]) {
+      case Unknown::alpha: v = c.alpha; break;
+      case Unknown::theta: v = c.theta; break;
+      case Unknown::throttle: v = c.controls.throttle; break;
+      case Unknown::elevator: v = c.controls.elevator; break;
+      case Unknown::phi: v = c.phi; break;
+      case Unknown::beta: v = c.beta; break;
+      case Unknown::aileron: v = c.controls.aileron; break;
+      case Unknown::rudder: v = c.controls.rudder; break;
+      case Unknown::altitude: v = c.altitude; break;
+    }
+    x[static_cast<Eigen::Index>(i)] = v;
+  }
+  return x;
+}
+
+// Body rates relative to the Earth for constant Euler rates (phi_dot = 0): Stevens &
+// Lewis eq. 1.4-4 solved for P, Q, R.
+Eigen::Vector3d body_rates(double phi, double theta, double theta_dot, double psi_dot) {
+  return {-psi_dot * std::sin(theta),
+          theta_dot * std::cos(phi) + psi_dot * std::sin(phi) * std::cos(theta),
+          -theta_dot * std::sin(phi) + psi_dot * std::cos(phi) * std::cos(theta)};
+}
+
+InitialCondition initial_condition(const TrimTarget& t, const Candidate& c) {
+  InitialCondition ic;
+  ic.position = {t.lat_rad, t.lon_rad, t.kind == TrimKind::ground ? c.altitude : t.altitude_m};
+  ic.attitude = {c.phi, c.theta, t.heading_rad};
+  ic.velocity_axes = InitialCondition::VelocityAxes::body;
+  const double v = t.kind == TrimKind::ground ? 0.0 : t.airspeed_mps;
+  ic.velocity_mps = {v * std::cos(c.alpha) * std::cos(c.beta), v * std::sin(c.beta),
+                     v * std::sin(c.alpha) * std::cos(c.beta)};
+  const double psi_dot = t.kind == TrimKind::turn ? t.turn_rate_radps : 0.0;
+  const double theta_dot = t.kind == TrimKind::pull_up ? t.pull_up_radps : 0.0;
+  ic.omega_b_radps = body_rates(c.phi, c.theta, theta_dot, psi_dot);
+  return ic;
+}
+
+Environment trim_environment(const TrimTarget& t, const Aircraft& aircraft) {
+  Environment env;
+  env.flat_origin = {t.lat_rad, t.lon_rad, 0.0};
+  if (const auto* a = dynamic_cast<const Airframe*>(aircraft.forces.get())) {
+    env.ground_elevation_m = a->runway_elevation_m();
+  }
+  return env;
+}
+
+// Everything a candidate implies: state, model states and the motion it produces.
+struct Evaluated {
+  InitialCondition ic;
+  RigidBodyState state;
+  std::vector<double> model_x;
+  MotionEvaluation motion;
+};
+
+Evaluated evaluate(const Aircraft& aircraft, const Environment& env, const TrimTarget& t,
+                   const Candidate& c) {
+  Evaluated e;
+  e.ic = initial_condition(t, c);
+  e.state = rigid_body_state_from(aircraft.params, e.ic);
+  const std::size_t n = aircraft.forces ? aircraft.forces->state_size() : 0;
+  e.model_x.assign(n, 0.0);
+  std::vector<double> model_xdot(n, 0.0);
+  if (aircraft.forces) {
+    const FlightCondition fc = flight_condition(aircraft.params, env, 0.0, e.state);
+    aircraft.forces->initial_state_at(fc, c.controls, e.model_x);
+  }
+  e.motion = evaluate_motion(aircraft.params, aircraft.forces.get(), env, 0.0, e.state, e.model_x,
+                             c.controls, model_xdot);
+  return e;
+}
+
+void residuals(const Formulation& f, const TrimTarget& t, const Evaluated& e, Eigen::VectorXd& r) {
+  const RigidBodyRates& d = e.motion.rates;
+  Eigen::Index i = 0;
+  if (t.kind == TrimKind::ground) {
+    // At rest: vertical acceleration in NED, pitch and roll accelerations.
+    const Eigen::Vector3d a_ned = e.motion.condition.r_nb * d.v_b_dot_mps2;
+    r[i++] = a_ned.z();
+    r[i++] = d.omega_dot_b_radps2.y();
+    r[i++] = d.omega_dot_b_radps2.x();
+    return;
+  }
+  r[i++] = d.v_b_dot_mps2.x();
+  r[i++] = d.v_b_dot_mps2.z();
+  r[i++] = d.omega_dot_b_radps2.y();
+  if (f.gamma_constraint) {
+    const Eigen::Vector3d v_ned = e.motion.condition.v_ned_mps;
+    r[i++] = (v_ned.z() + t.airspeed_mps * std::sin(t.gamma_rad)) / t.airspeed_mps;
+  }
+  r[i++] = d.v_b_dot_mps2.y();
+  r[i++] = d.omega_dot_b_radps2.x();
+  r[i++] = d.omega_dot_b_radps2.z();
+}
+
+double typical_residual(std::size_t index, const Formulation& f, const TrimTarget& t) {
+  if (t.kind == TrimKind::ground) return index == 0 ? 0.1 : 0.1;
+  const bool gamma_row = f.gamma_constraint && index == 3;
+  return gamma_row ? 0.01 : 0.1;
+}
+
+// Lift and drag: the aerodynamic force in wind axes (Stevens & Lewis 2.3).
+void fill_report(const Aircraft& aircraft, const Environment& env, const TrimTarget& t,
+                 const Evaluated& e, TrimResult& r) {
+  const auto* airframe = dynamic_cast<const Airframe*>(aircraft.forces.get());
+  const FlightCondition& fc = e.motion.condition;
+  std::vector<double> xdot(e.model_x.size(), 0.0);
+  r.qbar_pa = 0.5 * fc.air.density_kgpm3 * fc.v_air_b_mps.squaredNorm();
+  if (airframe == nullptr) return;
+  const AirframeOutputs out = airframe->outputs(fc, r.controls, e.model_x, xdot);
+  const double a = r.alpha_rad, b = r.beta_rad;
+  const Eigen::Vector3d x_w(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
+  const Eigen::Vector3d z_w(-std::sin(a), 0.0, std::cos(a));
+  const Eigen::Vector3d y_w = z_w.cross(x_w);
+  const Eigen::Vector3d f_aero = out.aero.force_b_n;
+  r.lift_n = -f_aero.dot(z_w);
+  r.drag_n = -f_aero.dot(x_w);
+  r.side_force_n = f_aero.dot(y_w);
+  for (double thrust : out.thrust_n) r.thrust_n += thrust;
+  const ReferenceGeometry& ref = airframe->params().aero.reference;
+  const double qs = r.qbar_pa * ref.wing_area_m2;
+  if (qs > 0.0) {
+    r.cl = r.lift_n / qs;
+    r.cd = r.drag_n / qs;
+    r.cm_cg = out.total.moment_b_nm.y() / (qs * ref.chord_m);
+  }
+  r.elevator_rad = out.surfaces[Surface::elevator];
+  r.aileron_rad = out.surfaces[Surface::aileron];
+  r.rudder_rad = out.surfaces[Surface::rudder];
+  (void)env;
+  (void)t;
+}
+
+// Lift slope at the final iterate: zero or negative means the wing is past its maximum lift.
+bool past_maximum_lift(const Aircraft& aircraft, const Environment& env, const TrimTarget& t,
+                       Candidate c) {
+  const auto* airframe = dynamic_cast<const Airframe*>(aircraft.forces.get());
+  if (airframe == nullptr) return false;
+  const auto lift_at = [&](double alpha) {
+    c.alpha = alpha;
+    const Evaluated e = evaluate(aircraft, env, t, c);
+    std::vector<double> xdot(e.model_x.size(), 0.0);
+    const AirframeOutputs out = airframe->outputs(e.motion.condition, c.controls, e.model_x, xdot);
+    const Eigen::Vector3d z_w(-std::sin(alpha), 0.0, std::cos(alpha));
+    return -out.aero.force_b_n.dot(z_w);
+  };
+  const double h = 0.5 * units::deg;
+  return lift_at(c.alpha + h) <= lift_at(c.alpha);
+}
+
+std::string speed_text(double v_mps) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g m/s", v_mps);
+  return buf;
+}
+
+// Names the limit that stops a failed trim, from where the search ended.
+std::string explain_failure(const Aircraft& aircraft, const Environment& env, const TrimTarget& t,
+                            const Candidate& c, const std::string& why) {
+  if (t.kind == TrimKind::ground) return "no resting attitude on the gear (" + why + ")";
+  const std::string speed = speed_text(t.airspeed_mps);
+  const bool stalled = past_maximum_lift(aircraft, env, t, c);
+  const auto at_limit = [](double x, double lo, double hi) {
+    return x <= lo + 1e-6 || x >= hi - 1e-6;
+  };
+  std::string what;
+  if (!t.throttle && c.controls.throttle >= 1.0 - 1e-6) {
+    what = "throttle saturates at 1.0: " + speed +
+           (stalled ? " is below the power-on stall speed" : " needs more power than is available");
+  } else if (!t.throttle && c.controls.throttle <= 1e-6) {
+    what =
+        "throttle saturates at 0.0: the drag at " + speed + " cannot hold this flight-path angle";
+  } else if (at_limit(c.controls.elevator, -1.0, 1.0)) {
+    what = "the elevator reaches its limit" +
+           std::string(stalled ? ": " + speed + " is below the stall speed" : "");
+  } else if (stalled) {
+    what = "the wing is past its maximum lift: " + speed + " is below the stall speed";
+  } else if (at_limit(c.controls.aileron, -1.0, 1.0) || at_limit(c.controls.rudder, -1.0, 1.0)) {
+    what = "the lateral controls reach their limits";
+  }
+  return what.empty() ? why : what + " (" + why + ")";
+}
+
+// A first guess: the lift coefficient level flight needs, at a nominal lift slope.
+Candidate first_guess(const Aircraft& aircraft, const Environment& env, const TrimTarget& t) {
+  Candidate c;
+  c.controls.flaps_deg = t.flaps_deg;
+  c.controls.throttle = t.throttle.value_or(0.5);
+  c.beta = t.kind == TrimKind::sideslip ? t.beta_rad : 0.0;
+  if (t.kind == TrimKind::ground) {
+    c.controls.throttle = t.throttle.value_or(0.0);
+    c.controls.brake_left = c.controls.brake_right = 1.0;
+    c.altitude = env.ground_elevation_m + 2.0;
+    c.theta = 0.0;
+    return c;
+  }
+  double cl_needed = 0.5;
+  if (const auto* a = dynamic_cast<const Airframe*>(aircraft.forces.get())) {
+    const double rho = air_state(aircraft.params.atmosphere, t.altitude_m).density_kgpm3;
+    const double qs =
+        0.5 * rho * t.airspeed_mps * t.airspeed_mps * a->params().aero.reference.wing_area_m2;
+    const double g = aircraft.params.earth.model == EarthModel::flat
+                         ? aircraft.params.earth.gravity_mps2
+                         : 9.80665;
+    if (qs > 0.0) cl_needed = aircraft.params.mass.mass_kg * g / qs;
+  }
+  c.alpha = std::clamp(cl_needed / 5.0, -0.1, 0.5);  // CL_alpha ~ 5 per radian
+  c.theta = c.alpha + t.gamma_rad;
+  if (t.kind == TrimKind::turn) {
+    const double g = 9.80665;
+    c.phi = std::atan(t.turn_rate_radps * t.airspeed_mps / g);
+  }
+  return c;
+}
+
+}  // namespace
+
+TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
+                const std::optional<TrimResult>& guess) {
+  if (!(target.airspeed_mps > 0.0) && target.kind != TrimKind::ground) {
+    throw std::invalid_argument("trim: airspeed must be positive");
+  }
+  const Environment env = trim_environment(target, aircraft);
+  const Formulation f = formulate(target);
+  Candidate base = first_guess(aircraft, env, target);
+  if (guess && guess->converged) {
+    base.alpha = guess->alpha_rad;
+    base.theta = guess->theta_rad;
+    base.phi =
+        target.kind == TrimKind::turn || target.kind == TrimKind::sideslip ? guess->phi_rad : 0.0;
+    base.controls = guess->controls;
+    base.controls.flaps_deg = target.flaps_deg;
+    if (target.throttle) base.controls.throttle = *target.throttle;
+  }
+
+  const auto n = static_cast<Eigen::Index>(f.unknowns.size());
+  Eigen::VectorXd x_scale(n), f_scale(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x_scale[i] = typical(f.unknowns[static_cast<std::size_t>(i)]);
+    f_scale[i] = typical_residual(static_cast<std::size_t>(i), f, target);
+  }
+  const Residual residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+    const Evaluated e = evaluate(aircraft, env, target, from_vector(f, base, x));
+    residuals(f, target, e, r);
+    return r.allFinite();
+  };
+  NewtonOptions options;
+  options.residual_tolerance = 1e-9;
+  const NewtonResult solved = solve_newton(residual, to_vector(f, base), x_scale, f_scale, options);
+
+  const Candidate c = from_vector(f, base, solved.x);
+  TrimResult r;
+  r.iterations = solved.iterations;
+  r.residual_norm = solved.residual_norm;
+  r.alpha_rad = c.alpha;
+  r.beta_rad = c.beta;
+  r.theta_rad = c.theta;
+  r.phi_rad = c.phi;
+  r.controls = c.controls;
+  // Controls beyond their travel are not an equilibrium the aircraft can fly.
+  const bool within_limits = c.controls.throttle >= -1e-9 && c.controls.throttle <= 1.0 + 1e-9 &&
+                             std::abs(c.controls.elevator) <= 1.0 + 1e-9 &&
+                             std::abs(c.controls.aileron) <= 1.0 + 1e-9 &&
+                             std::abs(c.controls.rudder) <= 1.0 + 1e-9;
+  r.converged = solved.converged && within_limits;
+  r.message = r.converged ? solved.message
+                          : explain_failure(
+                                aircraft, env, target, c,
+                                within_limits ? solved.message : "controls beyond their travel");
+  const Evaluated e = evaluate(aircraft, env, target, c);
+  r.initial = e.ic;
+  r.state = e.state;
+  r.model_x = e.model_x;
+  const Eigen::Vector3d v_ned = e.motion.condition.v_ned_mps;
+  r.gamma_rad = target.kind == TrimKind::ground || target.airspeed_mps <= 0.0
+                    ? 0.0
+                    : std::asin(std::clamp(-v_ned.z() / target.airspeed_mps, -1.0, 1.0));
+  fill_report(aircraft, env, target, e, r);
+  return r;
+}
+
+LinearModel linearise(const Aircraft& aircraft, const TrimTarget& target, const TrimResult& t) {
+  const Environment env = trim_environment(target, aircraft);
+  const RigidBodyState& s0 = t.state;
+  const Eigen::Matrix3d r_nb0 = rotation_from_euler(t.initial.attitude);
+  const Eigen::Matrix3d r_en = aircraft.params.earth.model == EarthModel::flat
+                                   ? Eigen::Matrix3d::Identity()
+                                   : ned_to_ecef(target.lat_rad, target.lon_rad);
+  (void)r_nb0;
+  // x = [u v w p q r phi theta psi north east down], u = [elevator aileron rudder throttle].
+  const auto f = [&](const Eigen::VectorXd& xu) {
+    const Eigen::Vector3d v_b = xu.segment<3>(0);
+    const Eigen::Vector3d omega_be = xu.segment<3>(3);
+    const EulerAngles euler{xu[6], xu[7], xu[8]};
+    const Eigen::Vector3d dp_ned = xu.segment<3>(9);
+    InitialCondition ic = t.initial;
+    ic.attitude = euler;
+    ic.velocity_axes = InitialCondition::VelocityAxes::body;
+    ic.velocity_mps = v_b;
+    ic.omega_b_radps = omega_be;
+    RigidBodyState s = rigid_body_state_from(aircraft.params, ic);
+    s.position_m = s0.position_m + r_en * dp_ned;
+    ControlInputs u = t.controls;
+    u.elevator += xu[12];
+    u.aileron += xu[13];
+    u.rudder += xu[14];
+    u.throttle += xu[15];
+    std::vector<double> model_xdot(t.model_x.size(), 0.0);
+    const MotionEvaluation m = evaluate_motion(aircraft.params, aircraft.forces.get(), env, 0.0, s,
+                                               t.model_x, u, model_xdot);
+    const double sp = std::sin(euler.roll_rad), cp = std::cos(euler.roll_rad);
+    const double tt = std::tan(euler.pitch_rad), ct = std::cos(euler.pitch_rad);
+    const double p = omega_be.x(), q = omega_be.y(), r = omega_be.z();
+    Eigen::VectorXd dx(12);
+    dx.segment<3>(0) = m.rates.v_b_dot_mps2;
+    dx.segment<3>(3) = m.rates.omega_dot_b_radps2;
+    dx[6] = p + tt * (q * sp + r * cp);  // Stevens & Lewis eq. 1.4-4
+    dx[7] = q * cp - r * sp;
+    dx[8] = (q * sp + r * cp) / ct;
+    dx.segment<3>(9) = m.condition.v_ned_mps;
+    return dx;
+  };
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(16), steps(16);
+  x0.segment<3>(0) = t.initial.velocity_mps;
+  x0.segment<3>(3) = t.initial.omega_b_radps;
+  x0[6] = t.initial.attitude.roll_rad;
+  x0[7] = t.initial.attitude.pitch_rad;
+  x0[8] = t.initial.attitude.yaw_rad;
+  const double v = std::max(target.airspeed_mps, 1.0);
+  steps << 1e-4 * v, 1e-4 * v, 1e-4 * v, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 0.1, 0.1, 0.1, 1e-4,
+      1e-4, 1e-4, 1e-4;
+  const Eigen::MatrixXd j = central_difference_jacobian(f, x0, steps);
+  LinearModel lm;
+  lm.a = j.leftCols(12);
+  lm.b = j.rightCols(4);
+  const int lon[4] = {0, 2, 4, 7}, lat[4] = {1, 3, 5, 6};
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      lm.a_long(r, c) = lm.a(lon[r], lon[c]);
+      lm.a_lat(r, c) = lm.a(lat[r], lat[c]);
+    }
+  }
+  lm.modes = longitudinal_modes(lm.a_long);
+  const auto lateral = lateral_modes(lm.a_lat);
+  lm.modes.insert(lm.modes.end(), lateral.begin(), lateral.end());
+  return lm;
+}
+
+}  // namespace aw::aircraft
