@@ -257,6 +257,10 @@ ReferenceGeometry read_reference_geometry(const YamlMap& reference) {
   g.chord_m = reference.positive("chord_m");
   const auto r = reference.array<3>("aero_reference_m");
   g.aero_reference_m = Eigen::Vector3d(r[0], r[1], r[2]);
+  if (reference.has("mac_leading_edge_m")) {
+    const auto le = reference.array<3>("mac_leading_edge_m");
+    g.mac_leading_edge_m = Eigen::Vector3d(le[0], le[1], le[2]);
+  }
   reference.finish();
   return g;
 }

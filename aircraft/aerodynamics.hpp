@@ -18,6 +18,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,9 @@ struct ReferenceGeometry {
   double span_m = 1.0;
   double chord_m = 1.0;
   Eigen::Vector3d aero_reference_m = Eigen::Vector3d::Zero();  // aircraft reference frame
+  // Leading edge of the mean aerodynamic chord, aircraft reference frame: where a CG
+  // position given as a fraction of the MAC is measured from (x aft of it is negative).
+  std::optional<Eigen::Vector3d> mac_leading_edge_m;
 };
 
 struct AeroParams {

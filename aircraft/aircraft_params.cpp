@@ -1,5 +1,7 @@
 #include "aircraft/aircraft_params.hpp"
 
+#include "aircraft/airframe.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <sstream>
 
@@ -119,10 +121,24 @@ AircraftParams read_aircraft_params(const YamlMap& root) {
   return params;
 }
 
-Aircraft load_aircraft(const std::filesystem::path& file) {
+Aircraft load_aircraft(const std::filesystem::path& file, std::optional<double> xcg_mac) {
   const YamlMap root = YamlMap::load_file(file);
   Aircraft aircraft;
   aircraft.params = read_aircraft_params(root);
+  if (xcg_mac) {
+    // x of the CG at a fraction of the mean aerodynamic chord behind its leading edge
+    // (x forward, so aft is negative); y and z of the CG stay as the file gives them.
+    const YamlMap reference = root.map("reference");
+    if (!reference.has("mac_leading_edge_m")) {
+      reference.fail("a CG given as a fraction of the MAC needs reference.mac_leading_edge_m");
+    }
+    const double le_x = reference.array<3>("mac_leading_edge_m")[0];
+    aircraft.params.mass.cg_ref_m.x() = le_x - *xcg_mac * reference.positive("chord_m");
+  }
+  // A file with aerodynamics describes a whole aircraft; without, a bare rigid body.
+  if (root.has("aerodynamics")) {
+    aircraft.forces = read_force_model(root, aircraft.params.mass.cg_ref_m);
+  }
   root.finish();
   return aircraft;
 }

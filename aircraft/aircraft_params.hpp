@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "aircraft/atmosphere.hpp"
@@ -70,7 +71,10 @@ struct Aircraft {
   std::shared_ptr<const ForceModel> forces;
 };
 
-// Loads an aircraft file; every key must be known.
-Aircraft load_aircraft(const std::filesystem::path& file);
+// Loads an aircraft file; every key must be known. A file with an aerodynamics section
+// gets its force model; one without is a bare rigid body. xcg_mac moves the CG along x
+// to that fraction of the mean aerodynamic chord (reference.mac_leading_edge_m, chord_m).
+Aircraft load_aircraft(const std::filesystem::path& file,
+                       std::optional<double> xcg_mac = std::nullopt);
 
 }  // namespace aw::aircraft

@@ -6,5 +6,6 @@ aw_add_library(app
 
 # The aeroworks executable: one source file per subcommand, registered in main.cpp.
 add_executable(aeroworks main.cpp)
-target_link_libraries(aeroworks PRIVATE aeroworks::app CLI11::CLI11 fmt::fmt)
+target_sources(aeroworks PRIVATE trim_command.cpp)
+target_link_libraries(aeroworks PRIVATE aeroworks::app CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 aw_target_warnings(aeroworks)

@@ -28,8 +28,10 @@ std::vector<PlotPanel> motion_panels() {
 }
 
 std::string gnuplot_script(const std::filesystem::path& csv, const std::filesystem::path& dir,
-                           const std::string& stem, const std::vector<PlotPanel>& panels) {
+                           const std::string& stem, const std::vector<PlotPanel>& panels,
+                           const PlotAxis& x) {
   const std::size_t rows = (panels.size() + 1) / 2;
+  const std::size_t columns = panels.size() > 1 ? 2 : 1;
   std::string s;
   auto out = std::back_inserter(s);
   fmt::format_to(out,
@@ -37,15 +39,16 @@ std::string gnuplot_script(const std::filesystem::path& csv, const std::filesyst
                  "set datafile separator ','\n"
                  "set key top right font ',8' noautotitle\n"
                  "set grid\n"
-                 "set xlabel 't [s]'\n",
-                 csv.string(), dir.string(), stem);
+                 "set xlabel '{3}'\n",
+                 csv.string(), dir.string(), stem, x.label);
   std::string body;
   auto b = std::back_inserter(body);
   for (const PlotPanel& p : panels) {
     fmt::format_to(b, "set title \"{}\"\nset ylabel '{}'\nplot ", p.title, p.ylabel);
     for (std::size_t i = 0; i < p.columns.size(); ++i) {
-      fmt::format_to(b, "'{}' using 't_s':'{}' with lines lw 1.5 title '{}'{}", csv.string(),
-                     p.columns[i], p.columns[i], i + 1 < p.columns.size() ? ", \\\n     " : "\n");
+      fmt::format_to(b, "'{}' using '{}':'{}' with {} lw 1.5 title '{}'{}", csv.string(), x.column,
+                     p.columns[i], x.style, p.columns[i],
+                     i + 1 < p.columns.size() ? ", \\\n     " : "\n");
     }
   }
   for (const char* terminal :
@@ -54,13 +57,14 @@ std::string gnuplot_script(const std::filesystem::path& csv, const std::filesyst
     fmt::format_to(out, "set terminal {}\nset output '{}/{}.{}'\n",
                    fmt::format(fmt::runtime(terminal), 360 * rows), dir.string(), stem,
                    png ? "png" : "svg");
-    fmt::format_to(out, "set multiplot layout {},2\n{}unset multiplot\n", rows, body);
+    fmt::format_to(out, "set multiplot layout {},{}\n{}unset multiplot\n", rows, columns, body);
   }
   return s;
 }
 
 bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& dir,
-                const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error) {
+                const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error,
+                const PlotAxis& x) {
   const std::filesystem::path script = dir / (stem + ".gp");
   {
     std::ofstream f(script);
@@ -68,7 +72,7 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
       error = "cannot write " + script.string();
       return false;
     }
-    f << gnuplot_script(csv, dir, stem, panels);
+    f << gnuplot_script(csv, dir, stem, panels, x);
   }
   const std::string command =
       "gnuplot '" + script.string() + "' 2>'" + (dir / (stem + ".gnuplot.log")).string() + "'";

@@ -14,19 +14,28 @@ namespace aw::apps {
 struct PlotPanel {
   std::string title;
   std::string ylabel;
-  std::vector<std::string> columns;  // log.csv columns plotted against t_s
+  std::vector<std::string> columns;  // log.csv columns plotted against the x axis
 };
 
 // The thesis's seven panels plus leg lengths, by log column name.
 std::vector<PlotPanel> motion_panels();
 
+// The horizontal axis of every panel: a log column and its label.
+struct PlotAxis {
+  std::string column = "t_s";
+  std::string label = "t [s]";
+  std::string style = "lines";  // gnuplot's "with" clause: lines, linespoints, ...
+};
+
 // The gnuplot script that draws `panels` from `csv` into stem.png and stem.svg in `dir`.
 std::string gnuplot_script(const std::filesystem::path& csv, const std::filesystem::path& dir,
-                           const std::string& stem, const std::vector<PlotPanel>& panels);
+                           const std::string& stem, const std::vector<PlotPanel>& panels,
+                           const PlotAxis& x = {});
 
 // Writes the script and runs gnuplot on it. Returns false (with the reason in `error`)
 // when gnuplot is missing or fails; the log itself is unaffected.
 bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& dir,
-                const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error);
+                const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error,
+                const PlotAxis& x = {});
 
 }  // namespace aw::apps

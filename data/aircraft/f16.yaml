@@ -29,6 +29,7 @@ reference:
   span_m: 9.1440   # 30 ft
   chord_m: 3.450336   # 11.32 ft
   aero_reference_m: [-1.207618, 0.0, 0.0]   # xcgr = 0.35 c
+  mac_leading_edge_m: [0.0, 0.0, 0.0]   # the frame's origin
 aerodynamics:
   force_axes: body
   moment_axes: body

@@ -53,6 +53,7 @@ reference:
   span_m: 8.6
   chord_m: 1.23
   aero_reference_m: [-0.3075, 0.0, 0.15]   # quarter chord of the low wing
+  mac_leading_edge_m: [0.0, 0.0, 0.15]   # a quarter chord ahead of the reference point
 aerodynamics:
   force_axes: wind
   moment_axes: body

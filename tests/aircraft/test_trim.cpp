@@ -11,7 +11,7 @@ namespace units = aw::units;
 
 namespace {
 
-Aircraft f16() {
+Aircraft f16() {  // textbook CG, 0.35 c
   const aw::YamlMap root = aw::YamlMap::load_file(AW_SOURCE_DIR "/data/aircraft/f16.yaml");
   Aircraft a;
   a.params = read_aircraft_params(root);
@@ -51,4 +51,48 @@ TEST_CASE("the F-16 reproduces the textbook's level-flight trims (Table 3.6-2)")
     CHECK(std::abs(r.beta_rad) < 1e-9);
     CHECK(std::abs(r.cm_cg) < 1e-6);
   }
+}
+
+namespace {
+
+// Flies a trim for 60 s with its controls held and returns the worst altitude and airspeed
+// departures from the trim.
+std::pair<double, double> fly_trim(const Aircraft& aircraft, const TrimTarget& target) {
+  const TrimResult r = trim(aircraft, target);
+  REQUIRE_MESSAGE(r.converged, r.message);
+  Simulation sim(aircraft.params, aircraft.forces, r.initial, {}, r.controls);
+  sim.set_state(0.0, r.state, r.model_x);
+  double worst_alt = 0.0, worst_speed = 0.0;
+  for (int frame = 1; frame <= 60 * 40; ++frame) {
+    sim.advance_to(frame / 40.0, r.controls);
+    const AircraftState s = sim.state();
+    worst_alt = std::max(worst_alt, std::abs(s.position.alt_m - target.altitude_m));
+    worst_speed = std::max(worst_speed, std::abs(s.airspeed_mps - target.airspeed_mps));
+  }
+  return {worst_alt, worst_speed};
+}
+
+}  // namespace
+
+TEST_CASE("a trimmed C172P flown for 60 s holds its altitude and airspeed") {
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.airspeed_mps = 100.0 * units::kt;
+  target.altitude_m = 1000.0 * units::ft;
+  target.lat_rad = 49.15 * units::deg;
+  target.lon_rad = 16.69 * units::deg;
+  const auto [alt, speed] = fly_trim(c172, target);
+  CHECK(alt < 1.0);
+  CHECK(speed < 0.1);
+}
+
+TEST_CASE("a trimmed F-16 with its CG forward (statically stable) holds for 60 s") {
+  const Aircraft f16_forward =
+      load_aircraft(AW_SOURCE_DIR "/data/aircraft/f16.yaml", /*xcg_mac=*/0.30);
+  TrimTarget target;
+  target.airspeed_mps = 502.0 * units::ft;
+  target.altitude_m = 0.0;
+  const auto [alt, speed] = fly_trim(f16_forward, target);
+  CHECK(alt < 1.0);
+  CHECK(speed < 0.1);
 }

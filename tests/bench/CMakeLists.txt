@@ -10,3 +10,5 @@ endfunction()
 
 aw_add_benchmark(bench_maestro SOURCES bench_maestro.cpp DEPS aeroworks::comms)
 aw_add_benchmark(bench_aircraft_forces SOURCES bench_aircraft_forces.cpp DEPS aeroworks::aircraft)
+aw_add_benchmark(bench_trim SOURCES bench_trim.cpp DEPS aeroworks::aircraft)
+target_compile_definitions(bench_trim PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

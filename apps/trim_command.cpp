@@ -1,0 +1,366 @@
+// aeroworks trim: equilibrium and linear analysis from the command line (thesis 6.3).
+//   aeroworks trim --aircraft FILE --airspeed V --altitude H [--gamma A] [--turn-rate R]
+//                  [--pull-up R] [--sideslip A] [--throttle T] [--ground] [--xcg F]
+//                  [--sweep airspeed=MIN:MAX:STEP] [--modes] [--format table|json|csv]
+// Numbers are SI unless they carry a unit suffix (kt, ft, ft/s, deg, deg/s, rad/s).
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aircraft/trim.hpp"
+#include "apps/csv_log.hpp"
+#include "apps/plots.hpp"
+#include "common/units.hpp"
+
+namespace aw::apps {
+namespace {
+
+using aircraft::TrimKind;
+using aircraft::TrimResult;
+using aircraft::TrimTarget;
+using units::Dimension;
+
+struct TrimOptions {
+  std::string aircraft_file;
+  std::string airspeed = "0", altitude = "0", gamma = "0", turn_rate, pull_up, sideslip;
+  std::optional<double> throttle, xcg;
+  double flaps_deg = 0.0;
+  std::string lat = "0", lon = "0", heading = "0";
+  bool ground = false, modes = false;
+  std::string sweep;
+  std::string format = "table";
+  std::string out_dir = ".";
+};
+
+struct Sweep {
+  std::string variable;  // airspeed, altitude or gamma
+  std::vector<double> values;
+};
+
+double quantity(const std::string& option, const std::string& text, Dimension d) {
+  try {
+    return units::parse_quantity(text, d);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError(option, e.what());
+  }
+}
+
+Sweep parse_sweep(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos)
+    throw CLI::ValidationError("--sweep", "expected VARIABLE=MIN:MAX:STEP");
+  Sweep s;
+  s.variable = text.substr(0, eq);
+  Dimension d = Dimension::speed;
+  if (s.variable == "altitude") {
+    d = Dimension::length;
+  } else if (s.variable == "gamma") {
+    d = Dimension::angle;
+  } else if (s.variable != "airspeed") {
+    throw CLI::ValidationError("--sweep",
+                               "can sweep airspeed, altitude or gamma, not '" + s.variable + "'");
+  }
+  std::vector<std::string> parts;
+  std::string rest = text.substr(eq + 1);
+  for (std::size_t p; (p = rest.find(':')) != std::string::npos; rest = rest.substr(p + 1)) {
+    parts.push_back(rest.substr(0, p));
+  }
+  parts.push_back(rest);
+  if (parts.size() != 3) throw CLI::ValidationError("--sweep", "expected VARIABLE=MIN:MAX:STEP");
+  const double lo = quantity("--sweep", parts[0], d), hi = quantity("--sweep", parts[1], d);
+  const double step = quantity("--sweep", parts[2], d);
+  if (!(step > 0.0) || !(hi >= lo))
+    throw CLI::ValidationError("--sweep", "needs MIN <= MAX and STEP > 0");
+  const auto n = static_cast<std::size_t>(std::floor((hi - lo) / step + 1e-9)) + 1;
+  if (n > 10000) throw CLI::ValidationError("--sweep", "more than 10000 points");
+  for (std::size_t i = 0; i < n; ++i) s.values.push_back(lo + static_cast<double>(i) * step);
+  return s;
+}
+
+TrimTarget target_of(const TrimOptions& o) {
+  TrimTarget t;
+  t.airspeed_mps = quantity("--airspeed", o.airspeed, Dimension::speed);
+  t.altitude_m = quantity("--altitude", o.altitude, Dimension::length);
+  t.gamma_rad = quantity("--gamma", o.gamma, Dimension::angle);
+  t.lat_rad = quantity("--lat", o.lat, Dimension::angle);
+  t.lon_rad = quantity("--lon", o.lon, Dimension::angle);
+  t.heading_rad = quantity("--heading", o.heading, Dimension::angle);
+  t.throttle = o.throttle;
+  t.flaps_deg = o.flaps_deg;
+  int kinds = 0;
+  if (!o.turn_rate.empty()) {
+    t.kind = TrimKind::turn;
+    t.turn_rate_radps = quantity("--turn-rate", o.turn_rate, Dimension::angular_rate);
+    ++kinds;
+  }
+  if (!o.pull_up.empty()) {
+    t.kind = TrimKind::pull_up;
+    t.pull_up_radps = quantity("--pull-up", o.pull_up, Dimension::angular_rate);
+    ++kinds;
+  }
+  if (!o.sideslip.empty()) {
+    t.kind = TrimKind::sideslip;
+    t.beta_rad = quantity("--sideslip", o.sideslip, Dimension::angle);
+    ++kinds;
+  }
+  if (o.ground) {
+    t.kind = TrimKind::ground;
+    ++kinds;
+  }
+  if (kinds > 1) {
+    throw CLI::ValidationError("--turn-rate/--pull-up/--sideslip/--ground",
+                               "choose one flight condition");
+  }
+  if (t.kind != TrimKind::ground && !(t.airspeed_mps > 0.0) && o.sweep.rfind("airspeed=", 0) != 0) {
+    throw CLI::ValidationError("--airspeed", "a flight trim needs a positive airspeed");
+  }
+  return t;
+}
+
+void set_swept(TrimTarget& t, const std::string& variable, double v) {
+  if (variable == "airspeed") t.airspeed_mps = v;
+  if (variable == "altitude") t.altitude_m = v;
+  if (variable == "gamma") t.gamma_rad = v;
+}
+
+const char* kind_name(TrimKind k) {
+  switch (k) {
+    case TrimKind::straight: return "straight";
+    case TrimKind::turn: return "turn";
+    case TrimKind::pull_up: return "pull-up";
+    case TrimKind::sideslip: return "sideslip";
+    case TrimKind::ground: return "ground";
+  }
+  return "?";
+}
+
+struct Point {
+  TrimTarget target;
+  TrimResult result;
+  std::optional<aircraft::LinearModel> linear;
+};
+
+nlohmann::json to_json(const Point& p) {
+  const TrimResult& r = p.result;
+  const auto deg = [](double rad) { return units::to_deg(rad); };
+  nlohmann::json j = {
+      {"condition", kind_name(p.target.kind)},
+      {"airspeed_mps", p.target.airspeed_mps},
+      {"altitude_m", p.target.altitude_m},
+      {"gamma_deg", deg(r.gamma_rad)},
+      {"alpha_deg", deg(r.alpha_rad)},
+      {"beta_deg", deg(r.beta_rad)},
+      {"theta_deg", deg(r.theta_rad)},
+      {"phi_deg", deg(r.phi_rad)},
+      {"throttle", r.controls.throttle},
+      {"elevator", r.controls.elevator},
+      {"aileron", r.controls.aileron},
+      {"rudder", r.controls.rudder},
+      {"elevator_deg", deg(r.elevator_rad)},
+      {"aileron_deg", deg(r.aileron_rad)},
+      {"rudder_deg", deg(r.rudder_rad)},
+      {"thrust_n", r.thrust_n},
+      {"lift_n", r.lift_n},
+      {"drag_n", r.drag_n},
+      {"cl", r.cl},
+      {"cd", r.cd},
+      {"l_over_d", r.drag_n != 0.0 ? r.lift_n / r.drag_n : 0.0},
+      {"cm_cg", r.cm_cg},
+      {"qbar_pa", r.qbar_pa},
+      {"residual_norm", r.residual_norm},
+      {"iterations", r.iterations},
+      {"converged", r.converged},
+      {"message", r.message},
+  };
+  if (p.linear) {
+    nlohmann::json modes = nlohmann::json::array();
+    for (const aircraft::Mode& m : p.linear->modes) {
+      modes.push_back({{"name", m.name},
+                       {"real", m.real},
+                       {"imag", m.imag},
+                       {"wn_rad_s", m.wn_rad_s},
+                       {"zeta", m.zeta},
+                       {"period_s", m.period_s},
+                       {"time_constant_s", m.time_constant_s},
+                       {"time_to_double_s", m.time_to_double_s}});
+    }
+    j["modes"] = modes;
+  }
+  return j;
+}
+
+void print_table(const Point& p, const std::string& aircraft_name) {
+  const TrimResult& r = p.result;
+  const auto deg = [](double rad) { return units::to_deg(rad); };
+  fmt::print("{} — {} trim at {:.2f} m/s TAS, {:.0f} m: {}\n", aircraft_name,
+             kind_name(p.target.kind), p.target.airspeed_mps, p.target.altitude_m,
+             r.converged ? "converged" : "FAILED");
+  if (!r.converged) fmt::print("  {}\n", r.message);
+  fmt::print(
+      "  alpha {:8.3f} deg   beta {:8.3f} deg   theta {:8.3f} deg   phi {:8.3f} deg   gamma "
+      "{:7.3f} deg\n",
+      deg(r.alpha_rad), deg(r.beta_rad), deg(r.theta_rad), deg(r.phi_rad), deg(r.gamma_rad));
+  fmt::print(
+      "  throttle {:.4f}   elevator {:+.3f} deg   aileron {:+.3f} deg   rudder {:+.3f} deg\n",
+      r.controls.throttle, deg(r.elevator_rad), deg(r.aileron_rad), deg(r.rudder_rad));
+  fmt::print("  thrust {:.1f} N   lift {:.1f} N   drag {:.1f} N   L/D {:.2f}\n", r.thrust_n,
+             r.lift_n, r.drag_n, r.drag_n != 0.0 ? r.lift_n / r.drag_n : 0.0);
+  fmt::print("  CL {:.4f}   CD {:.5f}   Cm(CG) {:.2e}   qbar {:.1f} Pa\n", r.cl, r.cd, r.cm_cg,
+             r.qbar_pa);
+  fmt::print("  residual {:.2e} after {} iterations\n", r.residual_norm, r.iterations);
+  if (p.linear) {
+    fmt::print("  {:<22} {:>10} {:>10} {:>9} {:>8} {:>9} {:>10}\n", "mode", "real", "imag",
+               "wn rad/s", "zeta", "period s", "T/T2 s");
+    for (const aircraft::Mode& m : p.linear->modes) {
+      const double t = m.real > 0.0 ? m.time_to_double_s : m.time_constant_s;
+      fmt::print("  {:<22} {:>10.4f} {:>10.4f} {:>9.4f} {:>8.4f} {:>9.3f} {:>10.3f}{}\n", m.name,
+                 m.real, m.imag, m.wn_rad_s, m.zeta, m.period_s, t,
+                 m.real > 0.0 ? " (doubles)" : "");
+    }
+  }
+}
+
+const std::vector<std::string> csv_columns{
+    "airspeed_mps", "altitude_m", "gamma_deg",     "alpha_deg",    "beta_deg",
+    "theta_deg",    "phi_deg",    "throttle",      "elevator_deg", "aileron_deg",
+    "rudder_deg",   "thrust_n",   "lift_n",        "drag_n",       "cl",
+    "cd",           "cm_cg",      "residual_norm", "iterations",   "converged"};
+
+std::vector<double> csv_row(const Point& p) {
+  const TrimResult& r = p.result;
+  const auto deg = [](double rad) { return units::to_deg(rad); };
+  return {p.target.airspeed_mps,
+          p.target.altitude_m,
+          deg(r.gamma_rad),
+          deg(r.alpha_rad),
+          deg(r.beta_rad),
+          deg(r.theta_rad),
+          deg(r.phi_rad),
+          r.controls.throttle,
+          deg(r.elevator_rad),
+          deg(r.aileron_rad),
+          deg(r.rudder_rad),
+          r.thrust_n,
+          r.lift_n,
+          r.drag_n,
+          r.cl,
+          r.cd,
+          r.cm_cg,
+          r.residual_norm,
+          static_cast<double>(r.iterations),
+          r.converged ? 1.0 : 0.0};
+}
+
+int run_trim(const TrimOptions& o) {
+  const aircraft::Aircraft aircraft = aircraft::load_aircraft(o.aircraft_file, o.xcg);
+  const TrimTarget base = target_of(o);
+  std::vector<Point> points;
+  std::optional<Sweep> sweep;
+  if (!o.sweep.empty()) sweep = parse_sweep(o.sweep);
+  const std::vector<double> values = sweep ? sweep->values : std::vector<double>{0.0};
+  std::optional<TrimResult> previous;
+  for (double v : values) {
+    Point p;
+    p.target = base;
+    if (sweep) set_swept(p.target, sweep->variable, v);
+    // Each point of a sweep starts from its converged neighbour: continuation.
+    p.result = aircraft::trim(aircraft, p.target, previous);
+    if (p.result.converged) previous = p.result;
+    if (o.modes && p.result.converged && p.target.kind != TrimKind::ground) {
+      p.linear = aircraft::linearise(aircraft, p.target, p.result);
+    }
+    points.push_back(std::move(p));
+  }
+
+  if (o.format == "json") {
+    nlohmann::json all = nlohmann::json::array();
+    for (const Point& p : points) all.push_back(to_json(p));
+    fmt::print("{}\n", (points.size() == 1 ? all[0] : all).dump(2));
+  } else if (o.format == "csv") {
+    fmt::print("{}\n", fmt::join(csv_columns, ","));
+    for (const Point& p : points) fmt::print("{}\n", fmt::join(csv_row(p), ","));
+  } else {
+    for (const Point& p : points) print_table(p, aircraft.params.name);
+  }
+
+  if (sweep) {
+    const std::filesystem::path dir = o.out_dir;
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path csv = dir / "trim_sweep.csv";
+    {
+      CsvLog log(csv, csv_columns);
+      for (const Point& p : points) {
+        if (p.result.converged) log.row(csv_row(p));
+      }
+    }
+    const std::string x_column = sweep->variable == "airspeed"   ? "airspeed_mps"
+                                 : sweep->variable == "altitude" ? "altitude_m"
+                                                                 : "gamma_deg";
+    const std::vector<PlotPanel> panels{{"Throttle", "-", {"throttle"}},
+                                        {"Angle of attack", "deg", {"alpha_deg"}},
+                                        {"Elevator", "deg", {"elevator_deg"}},
+                                        {"Pitch attitude", "deg", {"theta_deg"}}};
+    std::string error;
+    if (!draw_plots(csv, dir, "trim_sweep", panels, error, {x_column, x_column, "linespoints"})) {
+      fmt::print(stderr, "aeroworks trim: no plot: {}\n", error);
+    } else if (o.format == "table") {
+      fmt::print("sweep written to {} and plotted in {}/trim_sweep.png, .svg\n", csv.string(),
+                 dir.string());
+    }
+  }
+
+  int failed = 0;
+  for (const Point& p : points) {
+    if (!p.result.converged) {
+      ++failed;
+      fmt::print(stderr, "aeroworks trim: {:.4g} m/s, {:.0f} m: {}\n", p.target.airspeed_mps,
+                 p.target.altitude_m, p.result.message);
+    }
+  }
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void register_trim_command(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<TrimOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("trim", "Equilibrium (trim) and linear analysis of an aircraft");
+  cmd->add_option("--aircraft", opts->aircraft_file, "Aircraft YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--airspeed", opts->airspeed, "True airspeed (m/s, or kt, ft/s, km/h)");
+  cmd->add_option("--altitude", opts->altitude,
+                  "Altitude above the ellipsoid or flat datum (m, or ft)");
+  cmd->add_option("--gamma", opts->gamma, "Flight-path angle, climb positive (rad, or deg)");
+  cmd->add_option("--turn-rate", opts->turn_rate,
+                  "Coordinated turn at this heading rate (rad/s, or deg/s)");
+  cmd->add_option("--pull-up", opts->pull_up, "Pull-up at this pitch rate (rad/s, or deg/s)");
+  cmd->add_option("--sideslip", opts->sideslip, "Steady-heading sideslip angle (rad, or deg)");
+  cmd->add_option("--throttle", opts->throttle,
+                  "Fix the throttle (0..1) and solve the flight-path angle")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--flaps", opts->flaps_deg, "Flap deflection, degrees");
+  cmd->add_flag("--ground", opts->ground, "Trim at rest on the landing gear");
+  cmd->add_option("--xcg", opts->xcg,
+                  "CG position as a fraction of the mean aerodynamic chord the data file defines")
+      ->check(CLI::Range(-1.0, 2.0));
+  cmd->add_option("--lat", opts->lat, "Latitude (rad, or deg)");
+  cmd->add_option("--lon", opts->lon, "Longitude (rad, or deg)");
+  cmd->add_option("--heading", opts->heading, "True heading (rad, or deg)");
+  cmd->add_option("--sweep", opts->sweep, "Trim curve: airspeed|altitude|gamma=MIN:MAX:STEP");
+  cmd->add_flag("--modes", opts->modes, "Linearise and name the modes");
+  cmd->add_option("--format", opts->format, "Output format")
+      ->check(CLI::IsMember({"table", "json", "csv"}));
+  cmd->add_option("--out", opts->out_dir, "Folder for the sweep's CSV and plots");
+  cmd->callback([opts, &exit_code] { exit_code = run_trim(*opts); });
+}
+
+}  // namespace aw::apps
