@@ -15,14 +15,15 @@ AircraftState aircraft_state(const AircraftParams& params, const ForceModel* for
   std::vector<double> model_xdot(model_x.size(), 0.0);
   const MotionEvaluation e =
       evaluate_motion(params, forces, env, t_s, state, model_x, controls, model_xdot);
-  const FlightCondition& c = e.condition;
+  const FlightCondition c =
+      forces != nullptr ? e.condition : flight_condition(params, env, t_s, state, true);
 
   AircraftState s;
   s.t_s = t_s;
-  s.position = e.position;
+  s.position = geodetic_position(params, env, state);
   if (params.earth.model == EarthModel::flat) {
     s.position_ned_m = state.position_m;
-    s.position_ecef_m = geodetic_to_ecef(e.position);
+    s.position_ecef_m = geodetic_to_ecef(s.position);
   } else {
     s.position_ecef_m = state.position_m;
   }
@@ -36,7 +37,7 @@ AircraftState aircraft_state(const AircraftParams& params, const ForceModel* for
     s.alpha_rad = std::atan2(c.v_air_b_mps.z(), c.v_air_b_mps.x());
     s.beta_rad = std::asin(c.v_air_b_mps.y() / s.airspeed_mps);
   }
-  s.air = forces != nullptr ? c.air : air_state(params.atmosphere, e.position.alt_m);
+  s.air = c.air;
   s.mach = s.airspeed_mps / s.air.speed_of_sound_mps;
 
   s.euler = euler_from_rotation(c.r_nb);

@@ -68,14 +68,21 @@ MotionEvaluation evaluate_motion(const AircraftParams& params, const ForceModel*
                                  const Environment& env, double t_s, const RigidBodyState& state,
                                  std::span<const double> model_x, const ControlInputs& controls,
                                  std::span<double> model_xdot) {
-  const Kinematics k = kinematics(params, env, state);
   MotionEvaluation e;
-  e.r_eb = k.r_eb;
-  e.position = k.position;
-  e.condition = condition_from(params, env, t_s, state, k, forces != nullptr);
-  if (forces != nullptr) e.wrench = forces->evaluate(e.condition, controls, model_x, model_xdot);
+  if (forces != nullptr) {
+    // The force model needs the whole flight condition (local frame, air data).
+    const Kinematics k = kinematics(params, env, state);
+    e.r_eb = k.r_eb;
+    e.position = k.position;
+    e.condition = condition_from(params, env, t_s, state, k, true);
+    e.wrench = forces->evaluate(e.condition, controls, model_x, model_xdot);
+  } else {
+    // A bare body needs only its attitude; the flight condition is left at its defaults
+    // (aircraft_state computes it for the outputs).
+    e.r_eb = rotation_from_wxyz(state.q_wxyz);
+  }
 
-  const Eigen::Matrix3d r_be = k.r_eb.transpose();
+  const Eigen::Matrix3d r_be = e.r_eb.transpose();
   const Eigen::Vector3d& v = state.v_b_mps;
   const Eigen::Vector3d& w = state.omega_b_radps;
   const double m = params.mass.mass_kg;
@@ -93,12 +100,25 @@ MotionEvaluation evaluate_motion(const AircraftParams& params, const ForceModel*
   // Thesis eq. 6.5.
   e.rates.v_b_dot_mps2 =
       e.wrench.force_b_n / m + e.gravity_b_mps2 - (w + e.earth_rate_b_radps).cross(v);
-  e.rates.position_dot_mps = k.r_eb * v;
+  e.rates.position_dot_mps = e.r_eb * v;
   // Thesis eq. 6.17, with the rotors' angular momentum in the gyroscopic term.
   const Eigen::Matrix3d& j = params.mass.inertia_kgm2;
   const Eigen::Vector3d h = j * w + e.wrench.rotor_momentum_b_kgm2ps;
   e.rates.omega_dot_b_radps2 = j.inverse() * (e.wrench.moment_b_nm - w.cross(h));
   return e;
+}
+
+Geodetic geodetic_position(const AircraftParams& params, const Environment& env,
+                           const RigidBodyState& state) {
+  return kinematics(params, env, state).position;
+}
+
+double height_above_ground_m(const AircraftParams& params, const Environment& env,
+                             const RigidBodyState& state) {
+  const double alt = params.earth.model == EarthModel::flat
+                         ? env.flat_origin.alt_m - state.position_m.z()
+                         : ecef_to_geodetic(state.position_m).alt_m;
+  return alt - env.ground_elevation_m;
 }
 
 void state_derivative(const AircraftParams& params, const ForceModel* forces,

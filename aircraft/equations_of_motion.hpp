@@ -41,6 +41,14 @@ struct MotionEvaluation {
 FlightCondition flight_condition(const AircraftParams& params, const Environment& env, double t_s,
                                  const RigidBodyState& state, bool with_air = true);
 
+// Geodetic position of the CG (flat Earth: the tangent-plane offset from the origin).
+Geodetic geodetic_position(const AircraftParams& params, const Environment& env,
+                           const RigidBodyState& state);
+
+// Height of the CG above the ground below it (the ground-impact root), m.
+double height_above_ground_m(const AircraftParams& params, const Environment& env,
+                             const RigidBodyState& state);
+
 // The derivative of the rigid-body state and, through model_xdot, of the force model's
 // own states. forces may be null (no forces: a rigid body in vacuum).
 MotionEvaluation evaluate_motion(const AircraftParams& params, const ForceModel* forces,

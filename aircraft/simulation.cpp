@@ -59,10 +59,9 @@ struct Simulation::Callbacks {
     try {
       const std::span<double> x = span_of(y);
       const RigidBodyState body = unpack_state(x.first(rigid_body_state_size));
-      const bool need_air = sim->forces_ != nullptr;
-      const FlightCondition c = flight_condition(sim->params_, sim->env_, t, body, need_air);
-      g[0] = c.height_agl_m;  // ground impact of the CG
+      g[0] = height_above_ground_m(sim->params_, sim->env_, body);  // ground impact
       if (sim->forces_ != nullptr && sim->forces_->root_count() > 0) {
+        const FlightCondition c = flight_condition(sim->params_, sim->env_, t, body, true);
         sim->forces_->roots(c, x.subspan(rigid_body_state_size),
                             std::span<double>(g + 1, sim->forces_->root_count()));
       }

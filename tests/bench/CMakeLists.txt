@@ -9,3 +9,5 @@ function(aw_add_benchmark name)
 endfunction()
 
 aw_add_benchmark(bench_maestro SOURCES bench_maestro.cpp DEPS aeroworks::comms)
+aw_add_benchmark(bench_aircraft_core SOURCES bench_aircraft_core.cpp DEPS aeroworks::aircraft)
+target_compile_definitions(bench_aircraft_core PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

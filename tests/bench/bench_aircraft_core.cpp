@@ -1,0 +1,167 @@
+// Simulated seconds per wall-clock second of the aircraft core: CVODE (Adams, tolerances
+// 1e-8 from the data file) integrating a bare rigid body, with outputs taken at 40 Hz as
+// the simulator's frame loop does (advance_to, then state()).
+//
+//   ./build/release/tests/bench/bench_aircraft_core
+//
+// The "x_real_time" counter is simulated seconds per wall second.
+#include <benchmark/benchmark.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <string>
+
+#include "aircraft/aircraft_params.hpp"
+#include "aircraft/cvode_handles.hpp"
+#include "aircraft/simulation.hpp"
+
+namespace {
+
+using namespace aw::aircraft;
+
+constexpr double frame_s = 1.0 / 40.0;
+constexpr int frames_per_run = 40 * 100;  // 100 simulated seconds
+
+AircraftParams load(const char* name) {
+  return load_aircraft(std::string(AW_SOURCE_DIR) + "/data/aircraft/" + name).params;
+}
+
+void run(benchmark::State& bench, const AircraftParams& params, const InitialCondition& ic) {
+  EnvironmentSettings env;
+  env.ground_elevation_m = -1e7;  // nothing to hit: every run lasts its 100 s
+  double simulated_s = 0.0;
+  long steps = 0;
+  long rhs = 0;
+  for (auto _ : bench) {
+    Simulation sim(params, nullptr, ic, env);
+    for (int k = 1; k <= frames_per_run; ++k) {
+      sim.advance_to(k * frame_s, {});
+      benchmark::DoNotOptimize(sim.state());
+    }
+    simulated_s += sim.time_s();
+    steps += sim.stats().steps;
+    rhs += sim.stats().rhs_evaluations;
+  }
+  bench.counters["x_real_time"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+  bench.counters["steps_per_sim_s"] = static_cast<double>(steps) / simulated_s;
+  bench.counters["rhs_per_step"] = static_cast<double>(rhs) / static_cast<double>(steps);
+}
+
+InitialCondition tumbling() {
+  InitialCondition ic;
+  ic.position = {0.8, 0.2, 3000.0};
+  ic.attitude = {0.1, 0.2, 0.3};
+  ic.velocity_mps = {60.0, 0.0, 0.0};
+  ic.omega_b_radps = {0.4, 1.1, -0.7};  // about 1 rad/s, near the intermediate axis: tumbles
+  return ic;
+}
+
+InitialCondition falling() {
+  InitialCondition ic;
+  ic.position = {0.8, 0.2, 3000.0};
+  ic.velocity_mps = {60.0, 0.0, 0.0};
+  return ic;
+}
+
+void BM_TumblingRigidBody_FlatEarth(benchmark::State& bench) {
+  run(bench, load("rigid-body-flat.yaml"), tumbling());
+}
+void BM_TumblingRigidBody_Wgs84(benchmark::State& bench) {
+  run(bench, load("rigid-body.yaml"), tumbling());
+}
+void BM_FreeFall_FlatEarth(benchmark::State& bench) {
+  run(bench, load("rigid-body-flat.yaml"), falling());
+}
+void BM_FreeFall_Wgs84(benchmark::State& bench) {
+  run(bench, load("rigid-body.yaml"), falling());
+}
+
+// The floor: CVODE alone on the same tumbling body (flat Earth, 13 states, Adams, 1e-8,
+// output at 40 Hz) with a minimal right-hand side written straight on the arrays, no
+// model, no wrappers, no root function. The gap to BM_TumblingRigidBody_FlatEarth is
+// what the model, the outputs and the ground-impact root cost.
+struct BareBody {
+  Eigen::Matrix3d j;
+  Eigen::Matrix3d j_inv;
+};
+
+int bare_rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user) {
+  const auto* b = static_cast<const BareBody*>(user);
+  const double* x = N_VGetArrayPointer(y);
+  double* d = N_VGetArrayPointer(ydot);
+  const Eigen::Vector3d v(x[3], x[4], x[5]);
+  const Eigen::Quaterniond q(x[6], x[7], x[8], x[9]);
+  const Eigen::Vector3d w(x[10], x[11], x[12]);
+  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+  const Eigen::Vector3d pdot = r * v;
+  const Eigen::Vector3d vdot = r.transpose().col(2) * 9.80665 - w.cross(v);
+  const Eigen::Vector3d wdot = b->j_inv * (-w.cross(b->j * w));
+  const Eigen::Quaterniond qdot(0.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z());
+  const Eigen::Quaterniond qd = q * qdot;
+  for (int i = 0; i < 3; ++i) {
+    d[i] = pdot[i];
+    d[3 + i] = vdot[i];
+    d[10 + i] = wdot[i];
+  }
+  d[6] = qd.w();
+  d[7] = qd.x();
+  d[8] = qd.y();
+  d[9] = qd.z();
+  return 0;
+}
+
+void BM_CvodeAlone_TumblingBody(benchmark::State& bench) {
+  const AircraftParams params = load("rigid-body-flat.yaml");
+  const InitialCondition ic = tumbling();
+  BareBody body{params.mass.inertia_kgm2, params.mass.inertia_kgm2.inverse()};
+  double simulated_s = 0.0;
+  for (auto _ : bench) {
+    SunContext context = make_context();
+    SunVector y = make_serial_vector(13, context.get());
+    double* x = N_VGetArrayPointer(y.get());
+    const Eigen::Quaterniond q = quaternion_from_euler(ic.attitude);
+    const Eigen::Vector3d v = q.toRotationMatrix().transpose() * ic.velocity_mps;
+    const double init[13] = {0,
+                             0,
+                             -ic.position.alt_m,
+                             v.x(),
+                             v.y(),
+                             v.z(),
+                             q.w(),
+                             q.x(),
+                             q.y(),
+                             q.z(),
+                             ic.omega_b_radps.x(),
+                             ic.omega_b_radps.y(),
+                             ic.omega_b_radps.z()};
+    for (int i = 0; i < 13; ++i) x[i] = init[i];
+    CvodeMemory cvode(check_ptr(CVodeCreate(CV_ADAMS, context.get()), "CVodeCreate"));
+    check(CVodeInit(cvode.get(), bare_rhs, 0.0, y.get()), "CVodeInit");
+    check(CVodeSStolerances(cvode.get(), 1e-8, 1e-8), "CVodeSStolerances");
+    check(CVodeSetUserData(cvode.get(), &body), "CVodeSetUserData");
+    SunNonlinearSolver nls(
+        check_ptr(SUNNonlinSol_FixedPoint(y.get(), 0, context.get()), "SUNNonlinSol_FixedPoint"));
+    check(CVodeSetNonlinearSolver(cvode.get(), nls.get()), "CVodeSetNonlinearSolver");
+    double t = 0.0;
+    for (int k = 1; k <= frames_per_run; ++k) {
+      check(CVode(cvode.get(), k * frame_s, y.get(), &t, CV_NORMAL), "CVode");
+      benchmark::DoNotOptimize(x[0]);
+    }
+    cvode.reset();
+    simulated_s += t;
+  }
+  bench.counters["x_real_time"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+BENCHMARK(BM_CvodeAlone_TumblingBody)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TumblingRigidBody_FlatEarth)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TumblingRigidBody_Wgs84)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FreeFall_FlatEarth)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FreeFall_Wgs84)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
