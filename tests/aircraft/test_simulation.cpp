@@ -400,3 +400,27 @@ TEST_CASE("a non-finite state is refused before it reaches the integrator") {
   sim.advance_to(1.0, {});
   CHECK(sim.state().position.alt_m == doctest::Approx(100.0 - 0.5 * 9.80665));
 }
+
+TEST_CASE("turbulence in a flight: air-relative velocity only, reproducible from the seed") {
+  auto fly = [](std::uint64_t seed) {
+    InitialCondition ic = at_height(300.0);
+    ic.velocity_mps = {60.0, 0.0, 0.0};
+    EnvironmentSettings env = no_ground();
+    env.turbulence = {TurbulenceIntensity::moderate, seed};
+    env.wind_ned_mps = {0.0, 5.0, 0.0};
+    Simulation sim(body(EarthModel::flat, asymmetric), nullptr, ic, env);
+    for (int k = 1; k <= 40; ++k) sim.advance_to(k * frame_s, {});
+    return sim.state();
+  };
+  const AircraftState a = fly(11);
+  const AircraftState b = fly(11);
+  const AircraftState c = fly(12);
+  CHECK(a.v_air_b_mps == b.v_air_b_mps);
+  CHECK(a.v_air_b_mps != c.v_air_b_mps);
+  // A bare body feels no air: its motion is the same whatever the gusts.
+  CHECK((a.v_ned_mps - c.v_ned_mps).norm() < 1e-9);
+  const Eigen::Vector3d gust =
+      a.v_b_mps - a.v_air_b_mps - a.q_nb.toRotationMatrix().transpose() * Eigen::Vector3d(0, 5, 0);
+  CHECK(gust.norm() > 0.0);
+  CHECK(gust.norm() < 10.0);
+}

@@ -29,7 +29,10 @@ AircraftParams load(const char* name) {
   return load_aircraft(std::string(AW_SOURCE_DIR) + "/data/aircraft/" + name).params;
 }
 
-void run(benchmark::State& bench, const AircraftParams& params, const InitialCondition& ic) {
+// change_controls: a different control input every frame, so CVODE restarts at every
+// frame boundary (the cost of a discontinuity at each frame).
+void run(benchmark::State& bench, const AircraftParams& params, const InitialCondition& ic,
+         bool change_controls = false) {
   EnvironmentSettings env;
   env.ground_elevation_m = -1e7;  // nothing to hit: every run lasts its 100 s
   double simulated_s = 0.0;
@@ -37,8 +40,10 @@ void run(benchmark::State& bench, const AircraftParams& params, const InitialCon
   long rhs = 0;
   for (auto _ : bench) {
     Simulation sim(params, nullptr, ic, env);
+    ControlInputs controls;
     for (int k = 1; k <= frames_per_run; ++k) {
-      sim.advance_to(k * frame_s, {});
+      if (change_controls) controls.elevator = (k % 2 == 0) ? 0.1 : -0.1;
+      sim.advance_to(k * frame_s, controls);
       benchmark::DoNotOptimize(sim.state());
     }
     simulated_s += sim.time_s();
@@ -71,6 +76,9 @@ void BM_TumblingRigidBody_FlatEarth(benchmark::State& bench) {
 }
 void BM_TumblingRigidBody_Wgs84(benchmark::State& bench) {
   run(bench, load("rigid-body.yaml"), tumbling());
+}
+void BM_TumblingRigidBody_FlatEarth_RestartEveryFrame(benchmark::State& bench) {
+  run(bench, load("rigid-body-flat.yaml"), tumbling(), true);
 }
 void BM_FreeFall_FlatEarth(benchmark::State& bench) {
   run(bench, load("rigid-body-flat.yaml"), falling());
@@ -161,6 +169,7 @@ void BM_CvodeAlone_TumblingBody(benchmark::State& bench) {
 BENCHMARK(BM_CvodeAlone_TumblingBody)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TumblingRigidBody_FlatEarth)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TumblingRigidBody_Wgs84)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TumblingRigidBody_FlatEarth_RestartEveryFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FreeFall_FlatEarth)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FreeFall_Wgs84)->Unit(benchmark::kMillisecond);
 
