@@ -1,6 +1,7 @@
 #include "aircraft/turbulence.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -18,6 +19,39 @@ double wind_at_20ft_mps(TurbulenceIntensity intensity) {
     case TurbulenceIntensity::none: break;
   }
   return 0.0;
+}
+
+// MIL-F-8785C figure 7: turbulence intensity (ft/s) against altitude (ft) for the
+// probability of exceedance of light (1e-2), moderate (1e-3) and severe (1e-5) turbulence.
+constexpr std::array<double, 12> poe_altitude_ft{500.0,   1750.0,  3750.0,  7500.0,
+                                                 15000.0, 25000.0, 35000.0, 45000.0,
+                                                 55000.0, 65000.0, 75000.0, 80000.0};
+constexpr std::array<double, 12> poe_light_ftps{6.6, 6.9, 7.4, 6.7, 4.6, 2.7,
+                                                0.4, 0.0, 0.0, 0.0, 0.0, 0.0};
+constexpr std::array<double, 12> poe_moderate_ftps{8.6, 9.6, 10.6, 10.1, 8.0, 6.6,
+                                                   5.0, 4.2, 2.7,  0.0,  0.0, 0.0};
+constexpr std::array<double, 12> poe_severe_ftps{15.6, 17.6, 23.0, 23.6, 22.1, 20.0,
+                                                 16.0, 15.1, 12.1, 7.9,  6.2,  5.1};
+
+// Linear in altitude, held beyond the table's ends.
+double high_altitude_sigma_mps(TurbulenceIntensity intensity, double h_ft) {
+  const std::array<double, 12>* column = nullptr;
+  switch (intensity) {
+    case TurbulenceIntensity::light: column = &poe_light_ftps; break;
+    case TurbulenceIntensity::moderate: column = &poe_moderate_ftps; break;
+    case TurbulenceIntensity::severe: column = &poe_severe_ftps; break;
+    case TurbulenceIntensity::none: return 0.0;
+  }
+  const auto& sigma = *column;
+  if (h_ft <= poe_altitude_ft.front()) return sigma.front() * units::ft;
+  for (std::size_t i = 1; i < poe_altitude_ft.size(); ++i) {
+    if (h_ft <= poe_altitude_ft[i]) {
+      const double f =
+          (h_ft - poe_altitude_ft[i - 1]) / (poe_altitude_ft[i] - poe_altitude_ft[i - 1]);
+      return ((1.0 - f) * sigma[i - 1] + f * sigma[i]) * units::ft;
+    }
+  }
+  return sigma.back() * units::ft;
 }
 
 DrydenScales low_altitude(double sigma_w, double h_ft) {
@@ -61,7 +95,7 @@ DrydenScales dryden_scales(TurbulenceIntensity intensity, double height_agl_m) {
   if (h_ft <= 1000.0) return low_altitude(sigma_w, h_ft);
   DrydenScales high;
   high.length_m = Eigen::Vector3d::Constant(1750.0 * units::ft);
-  high.sigma_mps = Eigen::Vector3d::Constant(sigma_w);
+  high.sigma_mps = Eigen::Vector3d::Constant(high_altitude_sigma_mps(intensity, h_ft));
   if (h_ft >= 2000.0) return high;
   const DrydenScales low = low_altitude(sigma_w, 1000.0);
   const double f = (h_ft - 1000.0) / 1000.0;

@@ -12,9 +12,12 @@
 // severe 45 kt):
 //   h < 1000 ft:  L_w = h, L_u = L_v = h / (0.177 + 0.000823 h)^1.2,
 //                 sigma_w = 0.1 W20, sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4
-//   h >= 2000 ft: L_u = L_v = L_w = 1750 ft; sigma held at the 1000 ft value (0.1 W20)
-//   in between:   linear in h.
-// The gust velocities are applied along the body axes. Units: SI in and out.
+//   h >= 2000 ft: L_u = L_v = L_w = 1750 ft; sigma_u = sigma_v = sigma_w from the
+//                 probability-of-exceedance curves of MIL-F-8785C figure 7 (light 1e-2,
+//                 moderate 1e-3, severe 1e-5), linear in altitude
+//   in between:   linear in h from the 1000 ft values to the 2000 ft values.
+// h is the height above the ground for every band. The gust velocities are applied along
+// the body axes; rotational turbulence (p, q, r gusts) is not modelled. Units: SI.
 #pragma once
 
 #include <Eigen/Core>

@@ -405,7 +405,7 @@ TEST_CASE("turbulence in a flight: air-relative velocity only, reproducible from
   auto fly = [](std::uint64_t seed) {
     InitialCondition ic = at_height(300.0);
     ic.velocity_mps = {60.0, 0.0, 0.0};
-    EnvironmentSettings env = no_ground();
+    EnvironmentSettings env;  // ground at 0: 300 m above it, low-altitude turbulence
     env.turbulence = {TurbulenceIntensity::moderate, seed};
     env.wind_ned_mps = {0.0, 5.0, 0.0};
     Simulation sim(body(EarthModel::flat, asymmetric), nullptr, ic, env);

@@ -47,9 +47,16 @@ TEST_CASE("Dryden scales follow MIL-F-8785C at low altitude and 1750 ft above 20
   CHECK(at100.length_m[2] == doctest::Approx(100.0 * ft));
   CHECK(at100.length_m[0] == doctest::Approx(505.6 * ft).epsilon(1e-3));
   CHECK(at100.sigma_mps[0] == doctest::Approx(1.716 * 1.5 * kt).epsilon(1e-3));
-  const DrydenScales high = dryden_scales(TurbulenceIntensity::severe, 10000.0);
+  // Above 2000 ft, MIL-F-8785C figure 7: severe (1e-5) is 23.6 ft/s at 7500 ft and
+  // 22.1 ft/s at 15000 ft, so 23.1 ft/s at 10000 ft; light (1e-2) is 0.4 ft/s at 35000 ft.
+  const DrydenScales high = dryden_scales(TurbulenceIntensity::severe, 10000.0 * ft);
   CHECK(high.length_m[1] == doctest::Approx(1750.0 * ft));
-  CHECK(high.sigma_mps[1] == doctest::Approx(4.5 * kt));
+  CHECK(high.sigma_mps[1] == doctest::Approx(23.1 * ft));
+  CHECK(dryden_scales(TurbulenceIntensity::light, 35000.0 * ft).sigma_mps[2] ==
+        doctest::Approx(0.4 * ft));
+  // Between 1000 and 2000 ft the scales move linearly: L = 1375 ft at 1500 ft.
+  CHECK(dryden_scales(TurbulenceIntensity::moderate, 1500.0 * ft).length_m[0] ==
+        doctest::Approx(1375.0 * ft));
   // Severe is three times light.
   CHECK(dryden_scales(TurbulenceIntensity::severe, 50.0).sigma_mps[0] ==
         doctest::Approx(3.0 * dryden_scales(TurbulenceIntensity::light, 50.0).sigma_mps[0]));
