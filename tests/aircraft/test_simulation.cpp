@@ -424,3 +424,47 @@ TEST_CASE("turbulence in a flight: air-relative velocity only, reproducible from
   CHECK(gust.norm() > 0.0);
   CHECK(gust.norm() < 10.0);
 }
+
+TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped oscillator") {
+  // F_down = k (h - h0) - c v_down on a level body: m y'' + c y' + k y = 0 for
+  // y = h - h_eq, h_eq = h0 - m g / k, with the closed form of a damped oscillator.
+  constexpr double k = 5e6;
+  constexpr double m = 500.0;
+  constexpr double h0 = 100.0;
+  const double omega = std::sqrt(k / m);  // 100 rad/s
+  const double zeta = 0.2;
+  const double c = 2.0 * zeta * omega * m;
+  class Spring : public ForceModel {
+   public:
+    explicit Spring(double damping) : c_(damping) {}
+    Wrench evaluate(const FlightCondition& f, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      const double down = k * (f.height_agl_m - h0) - c_ * f.v_ned_mps.z();
+      Wrench w;
+      w.force_b_n = f.r_nb.transpose() * Eigen::Vector3d(0.0, 0.0, down);
+      return w;
+    }
+
+   private:
+    double c_;
+  };
+  const double h_eq = h0 - m * 9.80665 / k;
+  const double y0 = 0.05;
+  const double omega_d = omega * std::sqrt(1.0 - zeta * zeta);
+  for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
+    CAPTURE(static_cast<int>(method));
+    AircraftParams p = body(EarthModel::flat, asymmetric);
+    p.mass.mass_kg = m;
+    p.integrator.method = method;
+    Simulation sim(p, std::make_shared<Spring>(c), at_height(h_eq + y0));
+    double worst = 0.0;
+    for (int i = 1; i <= 20; ++i) {
+      const double t = i * frame_s;
+      sim.advance_to(t, {});
+      const double y = y0 * std::exp(-zeta * omega * t) *
+                       (std::cos(omega_d * t) + zeta * omega / omega_d * std::sin(omega_d * t));
+      worst = std::max(worst, std::abs(sim.state().height_agl_m - h_eq - y));
+    }
+    CHECK(worst < 1e-7);
+  }
+}
