@@ -2,4 +2,5 @@ aw_add_test_suite(aircraft
   SOURCES test_wgs84.cpp test_geodetic.cpp test_earth_frames.cpp test_gravity.cpp
           test_attitude.cpp test_atmosphere.cpp
           test_aircraft_params.cpp test_turbulence.cpp test_simulation.cpp
+          test_equations_of_motion.cpp
   DEPS aeroworks::aircraft)

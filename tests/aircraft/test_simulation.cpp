@@ -8,31 +8,17 @@
 #include "aircraft/gravity.hpp"
 #include "aircraft/simulation.hpp"
 #include "aircraft/wgs84.hpp"
+#include "tests/aircraft/rigid_bodies.hpp"
 #include "tests/reference/free_fall.hpp"
 #include "tests/reference/torque_free_body.hpp"
 
 using namespace aw::aircraft;
+using namespace aw::aircraft::test;
 namespace ref = aw::reference;
 constexpr double pi = std::numbers::pi;
 constexpr double frame_s = 1.0 / 40.0;
 
 namespace {
-
-AircraftParams body(EarthModel earth, const Eigen::Matrix3d& inertia, double tol = 1e-10) {
-  AircraftParams p;
-  p.name = "test body";
-  p.earth.model = earth;
-  p.mass.mass_kg = 500.0;
-  p.mass.cg_ref_m = {1.0, 0.0, 0.0};
-  p.mass.inertia_kgm2 = inertia;
-  p.pilot_head_ref_m = {2.0, 0.5, -0.4};
-  p.integrator.rtol = tol;
-  p.integrator.atol = tol;
-  return p;
-}
-
-// An asymmetric tensor with products of inertia (principal moments about 1190, 1820, 2600).
-const Eigen::Matrix3d asymmetric = inertia_tensor(1200.0, 1800.0, 2600.0, 30.0, 120.0, -20.0);
 
 // Holds the body as the ground would: a force against gravity (known in NED at the start
 // point, turned into body axes) and, since the Earth's rotation axis is not a principal
@@ -53,22 +39,6 @@ class Support : public ForceModel {
   Eigen::Vector3d mg_ned_;
   Eigen::Matrix3d inertia_;
 };
-
-// Start conditions. (Aggregate initialisation with {} would leave Eigen vectors
-// uninitialised, so the tests build them here.)
-InitialCondition at_height(double alt_m, const Eigen::Vector3d& omega_b = Eigen::Vector3d::Zero()) {
-  InitialCondition ic;
-  ic.position.alt_m = alt_m;
-  ic.omega_b_radps = omega_b;
-  return ic;
-}
-
-// Far below: bodies in these tests fall for as long as they like.
-EnvironmentSettings no_ground() {
-  EnvironmentSettings env;
-  env.ground_elevation_m = -1e7;
-  return env;
-}
 
 Eigen::Vector3d gravity_ned_at(const Geodetic& p) {
   return ned_to_ecef(p.lat_rad, p.lon_rad).transpose() * gravity_ecef(geodetic_to_ecef(p));
@@ -257,58 +227,6 @@ TEST_CASE("Dzhanibekov: spin about the intermediate axis tumbles, about the majo
   CHECK(run({1e-3, 1e-3, 2.0}, 2) > 0.9999);
   // About x (minor) too.
   CHECK(run({2.0, 1e-3, 1e-3}, 0) > 0.9999);
-}
-
-TEST_CASE("the derivative is Euler's equations in principal axes, whatever the tensor's axes") {
-  // J = R D R^T: in principal axes Euler's equations give D w' = -(w x D w); rotate back.
-  const Eigen::Matrix3d rot = rotation_from_euler({0.4, -0.3, 1.1});
-  const Eigen::Vector3d d(3.0, 5.0, 6.0);
-  AircraftParams p = body(EarthModel::flat, rot * d.asDiagonal() * rot.transpose());
-  RigidBodyState s;
-  s.omega_b_radps = {0.7, -1.3, 0.4};
-  const Eigen::Vector3d wp = rot.transpose() * s.omega_b_radps;  // principal components
-  const Eigen::Vector3d wdot_p((d[1] - d[2]) * wp[1] * wp[2] / d[0],
-                               (d[2] - d[0]) * wp[2] * wp[0] / d[1],
-                               (d[0] - d[1]) * wp[0] * wp[1] / d[2]);
-  const MotionEvaluation e = evaluate_motion(p, nullptr, {}, 0.0, s, {}, {}, {});
-  CHECK((e.rates.omega_dot_b_radps2 - rot * wdot_p).norm() < 1e-12);
-  // At rest, level, flat: dv/dt = (0, 0, g), the head reads nothing in free fall.
-  CHECK((evaluate_motion(p, nullptr, {}, 0.0, RigidBodyState{}, {}, {}, {}).rates.v_b_dot_mps2 -
-         Eigen::Vector3d(0, 0, 9.80665))
-            .norm() < 1e-15);
-}
-
-TEST_CASE("rotor angular momentum precesses the body: gyroscopic term of eq. 6.16") {
-  // A constant rotor momentum h along x and a body pitch rate q: the moment of eq. 6.16
-  // is -omega x h = -(0, q, 0) x (h, 0, 0) = (0, 0, q h), a yaw acceleration q h / Izz.
-  class Rotor : public ForceModel {
-   public:
-    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
-                    std::span<double>) const override {
-      Wrench w;
-      w.rotor_momentum_b_kgm2ps = {160.0, 0.0, 0.0};
-      return w;
-    }
-  };
-  const AircraftParams p = body(EarthModel::flat, Eigen::Vector3d(100, 200, 400).asDiagonal());
-  RigidBodyState s;
-  s.omega_b_radps = {0.0, 0.5, 0.0};
-  const Rotor rotor;
-  const MotionEvaluation e = evaluate_motion(p, &rotor, {}, 0.0, s, {}, {}, {});
-  CHECK(e.rates.omega_dot_b_radps2.z() == doctest::Approx(0.5 * 160.0 / 400.0));
-  CHECK(std::abs(e.rates.omega_dot_b_radps2.x()) < 1e-15);
-}
-
-TEST_CASE("wind and turbulence enter the air-relative velocity only") {
-  AircraftParams p = body(EarthModel::flat, asymmetric);
-  RigidBodyState s;
-  s.v_b_mps = {50.0, 0.0, 0.0};
-  Environment env;
-  env.wind_ned_mps = {-10.0, 5.0, 0.0};  // a head wind from the north, from the west
-  env.gust_b_mps = {0.0, 0.0, 1.5};
-  const FlightCondition c = flight_condition(p, env, 0.0, s);
-  CHECK((c.v_air_b_mps - Eigen::Vector3d(60.0, -5.0, -1.5)).norm() < 1e-12);
-  CHECK((c.v_ned_mps - Eigen::Vector3d(50.0, 0.0, 0.0)).norm() < 1e-12);
 }
 
 TEST_CASE("the integrator restarts only when the controls change, and reports its work") {
