@@ -15,12 +15,12 @@ AircraftState aircraft_state(const AircraftParams& params, const ForceModel* for
   std::vector<double> model_xdot(model_x.size(), 0.0);
   const MotionEvaluation e =
       evaluate_motion(params, forces, env, t_s, state, model_x, controls, model_xdot);
-  const FlightCondition c =
-      forces != nullptr ? e.condition : flight_condition(params, env, t_s, state, true);
-
   AircraftState s;
+  s.position = e.position;
+  const FlightCondition c =
+      forces != nullptr ? e.condition : flight_condition(params, env, t_s, state, true, s.position);
+
   s.t_s = t_s;
-  s.position = geodetic_position(params, env, state);
   if (params.earth.model == EarthModel::flat) {
     s.position_ned_m = state.position_m;
     s.position_ecef_m = geodetic_to_ecef(s.position);

@@ -64,6 +64,13 @@ FlightCondition flight_condition(const AircraftParams& params, const Environment
   return condition_from(params, env, t_s, state, kinematics(params, env, state), with_air);
 }
 
+FlightCondition flight_condition(const AircraftParams& params, const Environment& env, double t_s,
+                                 const RigidBodyState& state, bool with_air, Geodetic& position) {
+  const Kinematics k = kinematics(params, env, state);
+  position = k.position;
+  return condition_from(params, env, t_s, state, k, with_air);
+}
+
 MotionEvaluation evaluate_motion(const AircraftParams& params, const ForceModel* forces,
                                  const Environment& env, double t_s, const RigidBodyState& state,
                                  std::span<const double> model_x, const ControlInputs& controls,

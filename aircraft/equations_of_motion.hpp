@@ -28,18 +28,23 @@ inline constexpr double quaternion_norm_gain_per_s = 1.0;
 // that outputs and force models need.
 struct MotionEvaluation {
   RigidBodyRates rates;
-  FlightCondition condition;           // what the force model saw
+  // What the force model saw, and the CG's geodetic position: filled only when there is a
+  // force model (a bare body's derivative needs neither the local frame nor the air).
+  FlightCondition condition;
   Wrench wrench;                       // about the CG, body axes
   Eigen::Vector3d gravity_b_mps2;      // g of eq. 6.6 (gravitation + centrifugal)
   Eigen::Vector3d earth_rate_b_radps;  // omega_e/i in body axes (zero when flat)
   Eigen::Matrix3d r_eb;                // body -> ECEF (flat: body -> NED)
-  Geodetic position;                   // geodetic position of the CG
+  Geodetic position;
 };
 
 // The flight condition at a state (frames, air-relative velocity, air data). Computes
 // the air data only when with_air is true (a bare rigid body does not need it).
 FlightCondition flight_condition(const AircraftParams& params, const Environment& env, double t_s,
                                  const RigidBodyState& state, bool with_air = true);
+// The same, also giving the geodetic position it computed on the way.
+FlightCondition flight_condition(const AircraftParams& params, const Environment& env, double t_s,
+                                 const RigidBodyState& state, bool with_air, Geodetic& position);
 
 // Geodetic position of the CG (flat Earth: the tangent-plane offset from the origin).
 Geodetic geodetic_position(const AircraftParams& params, const Environment& env,
