@@ -1,3 +1,5 @@
 aw_add_library(comms
-  SOURCES maestro.cpp
+  SOURCES
+    maestro.cpp
+    serial_port.cpp
   DEPS aeroworks::common CycloneDDS::ddsc SDL2::SDL2 Threads::Threads)

@@ -1,3 +1,5 @@
 aw_add_test_suite(comms
-  SOURCES test_maestro.cpp
+  SOURCES
+    test_maestro.cpp
+    test_serial_port.cpp
   DEPS aeroworks::comms)
