@@ -1,0 +1,198 @@
+#include "comms/maestro_link.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace aw::comms {
+namespace {
+
+// Several encoded commands joined into one write, so that nothing can come between them.
+template <std::size_t N>
+struct Batch {
+  std::array<std::uint8_t, N> bytes{};
+  std::size_t size = 0;
+
+  void add(const maestro::Frame& frame) {
+    for (const std::uint8_t b : frame) bytes[size++] = b;
+  }
+  std::span<const std::uint8_t> view() const { return {bytes.data(), size}; }
+};
+
+// Two commands of at most 6 bytes (Pololu framing) per channel.
+using StartupBatch = Batch<2 * 6 * maestro::max_channels>;
+using SetTargetBatch = Batch<6 * maestro::max_channels>;
+
+}  // namespace
+
+std::size_t channel_count(MaestroModel model) {
+  switch (model) {
+    case MaestroModel::micro_maestro_6: return 6;
+    case MaestroModel::mini_maestro_12: return 12;
+    case MaestroModel::mini_maestro_18: return 18;
+    case MaestroModel::mini_maestro_24: return 24;
+  }
+  return 0;
+}
+
+bool has_set_multiple_targets(MaestroModel model) {
+  return model != MaestroModel::micro_maestro_6;
+}
+
+void validate(const MaestroLinkConfig& c) {
+  if (c.servo_count == 0 || c.first_channel + c.servo_count > channel_count(c.model)) {
+    throw std::invalid_argument("maestro channels " + std::to_string(c.first_channel) + " + " +
+                                std::to_string(c.servo_count) + " servos do not fit the " +
+                                std::to_string(channel_count(c.model)) + "-channel model");
+  }
+  if (c.speed > maestro::max_14_bit) {
+    throw std::invalid_argument("maestro speed: " + std::to_string(c.speed) + " above 16383");
+  }
+  if (c.acceleration > maestro::max_acceleration) {
+    throw std::invalid_argument("maestro acceleration: " + std::to_string(c.acceleration) +
+                                " above 255");
+  }
+  if (c.min_target.stops_pulses() || c.min_target.value() > c.max_target.value()) {
+    throw std::invalid_argument("maestro target limits: need 0 < min_target <= max_target");
+  }
+  if (c.error_poll_period.count() <= 0 || c.reply_timeout.count() <= 0) {
+    throw std::invalid_argument("maestro error_poll_period and reply_timeout must be positive");
+  }
+}
+
+MaestroLink::MaestroLink(SerialPort& port, MaestroLinkConfig config)
+    : port_(port), config_(config) {
+  validate(config_);
+}
+
+WriteResult MaestroLink::write(std::span<const std::uint8_t> bytes, SteadyClock::time_point now) {
+  port_.service(now);
+  send_startup_if_new_connection();
+  return port_.write_frame(bytes);
+}
+
+void MaestroLink::send_startup_if_new_connection() {
+  const std::uint64_t connects = port_.counters().connects;
+  if (port_.state() != LinkState::connected || startup_for_connect_ == connects) return;
+  // A new connection: any reply we were waiting for went with the old one.
+  waiting_for_ = Query::none;
+  reply_bytes_ = 0;
+  StartupBatch batch;
+  for (std::size_t i = 0; i < config_.servo_count; ++i) {
+    const auto ch = static_cast<std::uint8_t>(config_.first_channel + i);
+    batch.add(maestro::set_speed(ch, config_.speed, config_.addressing));
+    batch.add(maestro::set_acceleration(ch, config_.acceleration, config_.addressing));
+  }
+  // Retried on the next call if it could not be written whole.
+  if (port_.write_frame(batch.view()) != WriteResult::dropped) {
+    startup_for_connect_ = connects;
+    ++counters_.startups_sent;
+  }
+}
+
+WriteResult MaestroLink::send_targets(std::span<const maestro::Target> targets,
+                                      SteadyClock::time_point now) {
+  bool ok = targets.size() == config_.servo_count;
+  for (const maestro::Target t : targets) {
+    ok = ok && t.value() >= config_.min_target.value() && t.value() <= config_.max_target.value();
+  }
+  if (!ok) {
+    ++counters_.frames_rejected;
+    return WriteResult::dropped;
+  }
+  if (has_set_multiple_targets(config_.model)) {
+    const maestro::Frame frame =
+        maestro::set_multiple_targets(config_.first_channel, targets, config_.addressing);
+    return write(frame.view(), now);
+  }
+  SetTargetBatch batch;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const auto ch = static_cast<std::uint8_t>(config_.first_channel + i);
+    batch.add(maestro::set_target(ch, targets[i], config_.addressing));
+  }
+  return write(batch.view(), now);
+}
+
+WriteResult MaestroLink::release_servos(SteadyClock::time_point now) {
+  SetTargetBatch batch;
+  for (std::size_t i = 0; i < config_.servo_count; ++i) {
+    const auto ch = static_cast<std::uint8_t>(config_.first_channel + i);
+    batch.add(maestro::set_target(ch, maestro::Target::stop_pulses(), config_.addressing));
+  }
+  return write(batch.view(), now);
+}
+
+WriteResult MaestroLink::go_home(SteadyClock::time_point now) {
+  return write(maestro::go_home(config_.addressing).view(), now);
+}
+
+bool MaestroLink::ask(Query query, std::span<const std::uint8_t> frame, std::uint8_t channel,
+                      SteadyClock::time_point now) {
+  if (!config_.read_replies || waiting_for_ != Query::none) return false;
+  if (write(frame, now) != WriteResult::sent) return false;
+  waiting_for_ = query;
+  query_channel_ = channel;
+  reply_bytes_ = 0;
+  reply_deadline_ = now + config_.reply_timeout;
+  return true;
+}
+
+bool MaestroLink::request_position(std::uint8_t channel, SteadyClock::time_point now) {
+  if (channel >= maestro::max_channels) return false;
+  return ask(Query::position, maestro::get_position(channel, config_.addressing).view(), channel,
+             now);
+}
+
+void MaestroLink::collect_replies(SteadyClock::time_point now) {
+  std::array<std::uint8_t, 64> buf{};
+  for (;;) {
+    const std::size_t n = port_.read(buf, std::chrono::milliseconds(0));
+    if (n == 0) break;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (waiting_for_ == Query::none) {
+        ++counters_.unexpected_bytes;
+        continue;
+      }
+      reply_[reply_bytes_++] = buf[i];
+      if (reply_bytes_ < maestro::reply_size) continue;
+      if (waiting_for_ == Query::errors) {
+        last_errors_ = maestro::parse_errors(reply_);
+        errors_seen_.bits = static_cast<std::uint16_t>(errors_seen_.bits | last_errors_.bits);
+        ++counters_.error_replies;
+        if (last_errors_.any()) ++counters_.error_reports;
+      } else {
+        positions_[query_channel_] = maestro::parse_position(reply_);
+        ++counters_.position_replies;
+      }
+      waiting_for_ = Query::none;
+      reply_bytes_ = 0;
+    }
+  }
+  if (waiting_for_ != Query::none && now >= reply_deadline_) {
+    ++counters_.missing_replies;
+    waiting_for_ = Query::none;
+    reply_bytes_ = 0;
+  }
+}
+
+void MaestroLink::service(SteadyClock::time_point now) {
+  port_.service(now);
+  send_startup_if_new_connection();
+  if (port_.state() != LinkState::connected) {
+    waiting_for_ = Query::none;
+    reply_bytes_ = 0;
+    return;
+  }
+  collect_replies(now);
+  if (config_.read_replies && waiting_for_ == Query::none && now >= next_error_poll_) {
+    if (ask(Query::errors, maestro::get_errors(config_.addressing).view(), 0, now)) {
+      next_error_poll_ = now + config_.error_poll_period;
+    }
+  }
+}
+
+std::optional<std::uint16_t> MaestroLink::position(std::uint8_t channel) const {
+  if (channel >= maestro::max_channels) return std::nullopt;
+  return positions_[channel];
+}
+
+}  // namespace aw::comms
