@@ -1,5 +1,7 @@
 aw_add_library(comms
   SOURCES
+    input_mapping.cpp
+    joystick.cpp
     maestro.cpp
     maestro_link.cpp
     serial_port.cpp
