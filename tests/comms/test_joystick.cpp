@@ -223,7 +223,7 @@ TEST_CASE("virtual joystick: axes map through inversion, dead zone and expo") {
   CHECK(aw::comms::map_controls(m, joystick.poll(), memory).elevator == 0.0);
 }
 
-TEST_CASE("unplug centres the stick and holds the throttle; re-plug resumes") {
+TEST_CASE("unplug centres the stick and holds the throttle, re-plug resumes") {
   Joystick joystick;
   const InputMapping m = test_mapping();
   MappingMemory memory;

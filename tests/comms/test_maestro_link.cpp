@@ -142,7 +142,7 @@ TEST_CASE("Pololu-protocol addressing reaches the device number configured") {
   CHECK(cmds.back().name == "go_home");
 }
 
-TEST_CASE("a target outside the servo limits rejects the whole frame; nothing is sent") {
+TEST_CASE("a target outside the servo limits rejects the whole frame, nothing is sent") {
   PtyPeer peer;
   SerialPort port(port_config(peer.slave_path()));
   MaestroLink link(port, quiet_config());

@@ -229,12 +229,14 @@ TEST_CASE("reconnect back-off doubles from the first delay up to the ceiling") {
   CHECK(reconnect_delay(1000, 100ms, 2000ms) == 2000ms);
 }
 
-TEST_CASE("a missing device starts the port reconnecting; bad settings are refused") {
+TEST_CASE("a missing device starts the port reconnecting") {
   SerialPort port(config_for("/nonexistent/ttyACM0"));
   CHECK(port.state() == LinkState::reconnecting);
   CHECK(port.last_error().find("/nonexistent/ttyACM0") != std::string::npos);
   CHECK(port.write_frame(encode_control_character_frame().view()) == WriteResult::dropped);
+}
 
+TEST_CASE("bad serial settings and a device that is not a terminal are refused") {
   SerialConfig bad = config_for("/dev/null");
   bad.baud = 12345;
   CHECK_THROWS_AS(SerialPort{bad}, std::invalid_argument);
