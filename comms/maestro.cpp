@@ -63,13 +63,17 @@ Target Target::quarter_us(std::uint16_t value) {
   return Target(value);
 }
 
-Target Target::pulse_us(double microseconds) {
+std::optional<Target> Target::try_pulse_us(double microseconds) {
   const double quarters = std::round(microseconds * 4.0);
-  if (!(quarters >= 1.0 && quarters <= max_14_bit)) {
-    throw std::invalid_argument("Maestro pulse width " + std::to_string(microseconds) +
-                                " us is not a finite value in 0.25..4095.75 us");
-  }
+  // Written so that NaN fails the test too.
+  if (!(quarters >= 1.0 && quarters <= max_14_bit)) return std::nullopt;
   return Target(static_cast<std::uint16_t>(quarters));
+}
+
+Target Target::pulse_us(double microseconds) {
+  if (const std::optional<Target> t = try_pulse_us(microseconds)) return *t;
+  throw std::invalid_argument("Maestro pulse width " + std::to_string(microseconds) +
+                              " us is not a finite value in 0.25..4095.75 us");
 }
 
 Addressing Addressing::pololu_protocol(std::uint8_t device_number) {

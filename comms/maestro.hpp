@@ -17,6 +17,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -47,6 +48,8 @@ class Target {
   // Rounds a pulse width in microseconds to quarter-microseconds; throws for a value that
   // is not finite or does not give 1..16383.
   static Target pulse_us(double microseconds);
+  // The same without exceptions, for the real-time loop: nullopt where pulse_us throws.
+  static std::optional<Target> try_pulse_us(double microseconds);
   // The Maestro stops sending pulses on the channel: only ever asked for explicitly.
   static constexpr Target stop_pulses() { return Target(0); }
 

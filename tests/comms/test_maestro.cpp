@@ -58,6 +58,14 @@ TEST_CASE("target 0 (stop pulses) exists only when asked for by name") {
         std::vector<std::uint8_t>{0x9F, 0x02, 0x03, 0x00, 0x00, 0x70, 0x2E});
 }
 
+TEST_CASE("try_pulse_us refuses what pulse_us refuses, without throwing") {
+  CHECK_FALSE(Target::try_pulse_us(std::numeric_limits<double>::quiet_NaN()).has_value());
+  CHECK_FALSE(Target::try_pulse_us(0.1).has_value());
+  CHECK_FALSE(Target::try_pulse_us(4096.0).has_value());
+  CHECK(Target::try_pulse_us(4095.75) == Target::quarter_us(0x3FFF));
+  CHECK(Target::try_pulse_us(0.25) == Target::quarter_us(1));
+}
+
 TEST_CASE("pulse widths convert to quarter-microseconds") {
   CHECK(Target::pulse_us(1500.0).value() == 6000);
   CHECK(Target::pulse_us(1000.25).value() == 4001);

@@ -168,6 +168,19 @@ TEST_CASE("a write to a vanished device is a detected loss, not a silent one") {
   CHECK(port.counters().frames_sent == 0);
 }
 
+TEST_CASE("a read from a vanished device is a detected loss") {
+  PtyPeer peer;
+  SerialPort port(config_for(peer.slave_path()));
+  REQUIRE(port.state() == LinkState::connected);
+  peer.close();
+  std::array<std::uint8_t, 16> buf{};
+  CHECK(port.read(buf, 50ms) == 0);
+  CHECK(port.state() == LinkState::reconnecting);
+  CHECK(port.counters().disconnects == 1);
+  CHECK(port.read(buf, 0ms) == 0);  // once lost, reading is a no-op, not an error
+  CHECK(port.counters().disconnects == 1);
+}
+
 TEST_CASE("a peer that stops reading: frames are dropped and counted, none cut or doubled") {
   PtyPeer peer;
   SerialConfig config = config_for(peer.slave_path());
