@@ -1,5 +1,6 @@
 #include "comms/maestro_link.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +58,61 @@ void validate(const MaestroLinkConfig& c) {
   if (c.error_poll_period.count() <= 0 || c.reply_timeout.count() <= 0) {
     throw std::invalid_argument("maestro error_poll_period and reply_timeout must be positive");
   }
+}
+
+MaestroLinkConfig read_maestro_link_config(const YamlMap& section) {
+  MaestroLinkConfig c;
+  if (section.has("model")) {
+    const std::string model = section.get<std::string>("model");
+    if (model == "micro_maestro_6") {
+      c.model = MaestroModel::micro_maestro_6;
+    } else if (model == "mini_maestro_12") {
+      c.model = MaestroModel::mini_maestro_12;
+    } else if (model == "mini_maestro_18") {
+      c.model = MaestroModel::mini_maestro_18;
+    } else if (model == "mini_maestro_24") {
+      c.model = MaestroModel::mini_maestro_24;
+    } else {
+      section.fail("model", "unknown Maestro '" + model +
+                                "' (micro_maestro_6, mini_maestro_12, mini_maestro_18, "
+                                "mini_maestro_24)");
+    }
+  }
+  const auto channels = static_cast<double>(channel_count(c.model));
+  auto integer = [&](std::string_view key, double lo, double hi, auto fallback) {
+    if (!section.has(key)) return fallback;
+    const double v = section.in_range(key, lo, hi);
+    if (v != std::floor(v)) section.fail(key, "must be a whole number");
+    return static_cast<decltype(fallback)>(v);
+  };
+  c.first_channel = integer("first_channel", 0.0, channels - 1.0, c.first_channel);
+  c.servo_count = integer("servo_count", 1.0, channels - c.first_channel, c.servo_count);
+  if (section.has("pololu_device_number")) {
+    c.addressing = maestro::Addressing::pololu_protocol(
+        integer("pololu_device_number", 0.0, 127.0, std::uint8_t{0}));
+  }
+  c.speed = integer("speed_qus_per_10ms", 0.0, maestro::max_14_bit, c.speed);
+  c.acceleration =
+      integer("acceleration_qus_per_10ms_per_80ms", 0.0, maestro::max_acceleration, c.acceleration);
+  auto pulse = [&](std::string_view key, maestro::Target fallback) {
+    if (!section.has(key)) return fallback;
+    return maestro::Target::pulse_us(section.in_range(key, 0.25, 4095.75));
+  };
+  c.min_target = pulse("min_pulse_us", c.min_target);
+  c.max_target = pulse("max_pulse_us", c.max_target);
+  if (c.min_target.value() > c.max_target.value()) {
+    section.fail("max_pulse_us", "must not be below min_pulse_us");
+  }
+  c.read_replies = section.get_or<bool>("read_replies", c.read_replies);
+  auto seconds = [&](std::string_view key, std::chrono::milliseconds fallback) {
+    if (!section.has(key)) return fallback;
+    return std::chrono::milliseconds(
+        static_cast<std::chrono::milliseconds::rep>(section.in_range(key, 0.001, 60.0) * 1000.0));
+  };
+  c.error_poll_period = seconds("error_poll_period_s", c.error_poll_period);
+  c.reply_timeout = seconds("reply_timeout_s", c.reply_timeout);
+  section.finish();
+  return c;
 }
 
 MaestroLink::MaestroLink(SerialPort& port, MaestroLinkConfig config)
@@ -128,7 +184,8 @@ WriteResult MaestroLink::go_home(SteadyClock::time_point now) {
 bool MaestroLink::ask(Query query, std::span<const std::uint8_t> frame, std::uint8_t channel,
                       SteadyClock::time_point now) {
   if (!config_.read_replies || waiting_for_ != Query::none) return false;
-  if (write(frame, now) != WriteResult::sent) return false;
+  // A pending query still goes out whole before anything else, so its reply will come.
+  if (write(frame, now) == WriteResult::dropped) return false;
   waiting_for_ = query;
   query_channel_ = channel;
   reply_bytes_ = 0;

@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 
+#include "common/yaml_reader.hpp"
 #include "comms/maestro.hpp"
 #include "comms/serial_port.hpp"
 
@@ -46,6 +47,15 @@ struct MaestroLinkConfig {
 // speed or acceleration are out of range, min_target > max_target or a period is not
 // positive.
 void validate(const MaestroLinkConfig& config);
+
+// Reads a `maestro:` section; every key is optional (defaults above):
+//   model: micro_maestro_6 | mini_maestro_12 | mini_maestro_18 | mini_maestro_24
+//   first_channel, servo_count
+//   pololu_device_number   (present: Pololu protocol to that device; absent: compact)
+//   speed_qus_per_10ms, acceleration_qus_per_10ms_per_80ms
+//   min_pulse_us, max_pulse_us, read_replies, error_poll_period_s, reply_timeout_s
+// Throws aw::YamlError naming file, line and key.
+MaestroLinkConfig read_maestro_link_config(const YamlMap& section);
 
 struct MaestroCounters {
   std::uint64_t frames_rejected = 0;  // a target outside the limits, or the wrong count

@@ -123,6 +123,29 @@ void validate(const SerialConfig& config) {
   }
 }
 
+SerialConfig read_serial_config(const YamlMap& section) {
+  SerialConfig c;
+  c.device = section.get<std::string>("device");
+  if (c.device.empty()) section.fail("device", "needs a device path");
+  c.baud = section.get_or<int>("baud", c.baud);
+  if (find_baud(c.baud) == nullptr) {
+    section.fail("baud", "not a standard rate (1200 .. 4000000): " + std::to_string(c.baud));
+  }
+  auto millis = [&](std::string_view key, std::chrono::milliseconds fallback, double lo) {
+    if (!section.has(key)) return fallback;
+    return std::chrono::milliseconds(
+        static_cast<std::chrono::milliseconds::rep>(section.in_range(key, lo, 60000.0)));
+  };
+  c.write_wait = millis("write_wait_ms", c.write_wait, 0.0);
+  c.reconnect_first = millis("reconnect_first_ms", c.reconnect_first, 1.0);
+  c.reconnect_max = millis("reconnect_max_ms", c.reconnect_max, 1.0);
+  if (c.reconnect_max < c.reconnect_first) {
+    section.fail("reconnect_max_ms", "must not be below reconnect_first_ms");
+  }
+  section.finish();
+  return c;
+}
+
 const char* to_string(LinkState state) {
   switch (state) {
     case LinkState::connected: return "connected";

@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "common/yaml_reader.hpp"
+
 namespace aw::comms {
 
 // A file descriptor that closes itself: move-only.
@@ -59,6 +61,11 @@ struct SerialConfig {
 // Throws std::invalid_argument naming the field for an empty device, an unsupported baud
 // rate or non-positive times.
 void validate(const SerialConfig& config);
+
+// Reads a `serial:` section: device, baud (optional), write_wait_ms, reconnect_first_ms,
+// reconnect_max_ms (optional, defaults above). Throws aw::YamlError naming file, line and
+// key.
+SerialConfig read_serial_config(const YamlMap& section);
 
 // The COM indicator: connected (green), disconnected (closed by the program), or
 // reconnecting (the device is missing or was lost; retrying with back-off).

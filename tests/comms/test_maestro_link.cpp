@@ -266,3 +266,56 @@ TEST_CASE("link settings that do not fit the Maestro are refused") {
   c.min_target = Target::quarter_us(9000);
   CHECK_THROWS_AS(MaestroLink(port, c), std::invalid_argument);
 }
+
+TEST_CASE("a maestro section reads into the link settings, in the units its keys name") {
+  const auto c = aw::comms::read_maestro_link_config(aw::YamlMap::load_string(R"(
+model: micro_maestro_6
+servo_count: 6
+pololu_device_number: 12
+speed_qus_per_10ms: 140
+acceleration_qus_per_10ms_per_80ms: 20
+min_pulse_us: 1000
+max_pulse_us: 1900.5
+read_replies: false
+error_poll_period_s: 0.25
+reply_timeout_s: 0.02
+)",
+                                                                              "hw.yaml"));
+  CHECK(c.model == MaestroModel::micro_maestro_6);
+  CHECK(c.servo_count == 6);
+  CHECK(c.addressing.pololu);
+  CHECK(c.addressing.device_number == 12);
+  CHECK(c.speed == 140);
+  CHECK(c.acceleration == 20);
+  CHECK(c.min_target.value() == 4000);
+  CHECK(c.max_target.value() == 7602);
+  CHECK_FALSE(c.read_replies);
+  CHECK(c.error_poll_period == 250ms);
+  CHECK(c.reply_timeout == 20ms);
+
+  // Defaults: the thesis's Mini Maestro 12, compact protocol, six servos from channel 0.
+  const auto d = aw::comms::read_maestro_link_config(aw::YamlMap::load_string("{}", "hw.yaml"));
+  CHECK(d.model == MaestroModel::mini_maestro_12);
+  CHECK_FALSE(d.addressing.pololu);
+  CHECK(d.servo_count == 6);
+}
+
+TEST_CASE("a bad maestro section is refused with file, line and key") {
+  auto error_of = [](const std::string& yaml) -> std::string {
+    try {
+      aw::comms::read_maestro_link_config(aw::YamlMap::load_string(yaml, "hw.yaml"));
+    } catch (const aw::YamlError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK(error_of("model: micro_maestro_6\nfirst_channel: 2\nservo_count: 6\n")
+            .find("hw.yaml:3: servo_count: must lie in [1, 4]") == 0);
+  CHECK(error_of("model: maestro_99\n").find("hw.yaml:1: model: unknown Maestro") == 0);
+  CHECK(error_of("acceleration_qus_per_10ms_per_80ms: 300\n").find("hw.yaml:1:") == 0);
+  CHECK(error_of("servo_count: 2.5\n").find("servo_count: must be a whole number") !=
+        std::string::npos);
+  CHECK(error_of("min_pulse_us: 2100\n").find("max_pulse_us: must not be below") !=
+        std::string::npos);
+  CHECK(error_of("speed: 3\n") == "hw.yaml:1: speed: unknown key");
+}

@@ -273,3 +273,30 @@ TEST_CASE("close() is deliberate: disconnected, and no reconnect until open()") 
   CHECK(port.state() == LinkState::connected);
   CHECK(port.counters().connects == 2);
 }
+
+TEST_CASE("a serial section reads into the port settings") {
+  const auto c = aw::comms::read_serial_config(aw::YamlMap::load_string(
+      "device: /dev/ttyACM0\nbaud: 9600\nwrite_wait_ms: 2\nreconnect_first_ms: 50\n"
+      "reconnect_max_ms: 800\n",
+      "hw.yaml"));
+  CHECK(c.device == "/dev/ttyACM0");
+  CHECK(c.baud == 9600);
+  CHECK(c.write_wait == 2ms);
+  CHECK(c.reconnect_first == 50ms);
+  CHECK(c.reconnect_max == 800ms);
+
+  auto error_of = [](const std::string& yaml) -> std::string {
+    try {
+      aw::comms::read_serial_config(aw::YamlMap::load_string(yaml, "hw.yaml"));
+    } catch (const aw::YamlError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK(error_of("baud: 9600\n").find("device: required key is missing") != std::string::npos);
+  CHECK(error_of("device: /dev/ttyACM0\nbaud: 12345\n").find("hw.yaml:2: baud: not a standard") ==
+        0);
+  CHECK(error_of("device: /dev/ttyACM0\nreconnect_first_ms: 500\nreconnect_max_ms: 100\n")
+            .find("hw.yaml:3: reconnect_max_ms") == 0);
+  CHECK(error_of("device: /dev/ttyACM0\nbaud_rate: 9600\n") == "hw.yaml:2: baud_rate: unknown key");
+}
