@@ -53,6 +53,21 @@ class PtyPeer {
     return out;
   }
 
+  // Reads until at least n bytes came (the pty hands bytes over asynchronously, later
+  // under load) or `limit` passed, then whatever follows within a short quiet time.
+  std::vector<std::uint8_t> read_at_least(
+      std::size_t n, std::chrono::milliseconds limit = std::chrono::seconds(3)) {
+    const auto give_up = std::chrono::steady_clock::now() + limit;
+    std::vector<std::uint8_t> out;
+    while (out.size() < n && std::chrono::steady_clock::now() < give_up) {
+      const auto chunk = read_all(std::chrono::milliseconds(10));
+      out.insert(out.end(), chunk.begin(), chunk.end());
+    }
+    const auto rest = read_all(std::chrono::milliseconds(20));
+    out.insert(out.end(), rest.begin(), rest.end());
+    return out;
+  }
+
   void write(const std::vector<std::uint8_t>& bytes) {
     if (::write(master_.get(), bytes.data(), bytes.size()) != static_cast<ssize_t>(bytes.size())) {
       throw std::runtime_error("write to pty master failed");

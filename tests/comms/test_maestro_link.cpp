@@ -31,9 +31,20 @@ aw::comms::SerialConfig port_config(const std::string& device) {
   return c;
 }
 
-// What the peer has received, decoded with the guide's decoder; fails on a protocol error.
-std::vector<DecodedCommand> received_commands(PtyPeer& peer) {
-  const auto decoded = aw::test::decode_maestro(peer.read_all());
+// What the peer has received once `expected` commands came (or 3 s passed), decoded with
+// the guide's decoder; fails on a protocol error.
+std::vector<DecodedCommand> received_commands(PtyPeer& peer, std::size_t expected) {
+  const auto give_up = SteadyClock::now() + 3s;
+  std::vector<std::uint8_t> bytes;
+  aw::test::DecodedStream decoded;
+  do {
+    const auto chunk = peer.read_all(10ms);
+    bytes.insert(bytes.end(), chunk.begin(), chunk.end());
+    decoded = aw::test::decode_maestro(bytes);
+  } while (decoded.commands.size() < expected && SteadyClock::now() < give_up);
+  const auto rest = peer.read_all(20ms);
+  bytes.insert(bytes.end(), rest.begin(), rest.end());
+  decoded = aw::test::decode_maestro(bytes);
   CHECK(decoded.errors.empty());
   return decoded.commands;
 }
@@ -58,7 +69,7 @@ TEST_CASE("speed and acceleration go out for every servo before the first target
   MaestroLink link(port, quiet_config());
   CHECK(link.send_targets(neutral) == WriteResult::sent);
 
-  const auto cmds = received_commands(peer);
+  const auto cmds = received_commands(peer, 13);
   REQUIRE(cmds.size() == 13);
   for (int ch = 0; ch < 6; ++ch) {
     const DecodedCommand& speed = cmds[static_cast<std::size_t>(2 * ch)];
@@ -75,7 +86,7 @@ TEST_CASE("speed and acceleration go out for every servo before the first target
 
   // Only once per connection.
   CHECK(link.send_targets(neutral) == WriteResult::sent);
-  CHECK(received_commands(peer).size() == 1);
+  CHECK(received_commands(peer, 1).size() == 1);
   CHECK(link.counters().startups_sent == 1);
 }
 
@@ -86,7 +97,7 @@ TEST_CASE("after a reconnect the start-up block is sent again, first") {
   SerialPort port(port_config(device.path()));
   MaestroLink link(port, quiet_config());
   link.send_targets(neutral);
-  first.read_all();
+  received_commands(first, 13);
   first.close();
   const auto t0 = SteadyClock::now();
   link.service(t0);
@@ -97,7 +108,7 @@ TEST_CASE("after a reconnect the start-up block is sent again, first") {
   link.service(t0 + 100ms);
   REQUIRE(port.state() == LinkState::connected);
   CHECK(link.send_targets(neutral, t0 + 110ms) == WriteResult::sent);
-  const auto cmds = received_commands(second);
+  const auto cmds = received_commands(second, 13);
   REQUIRE(cmds.size() == 13);
   CHECK(cmds.front().name == "set_speed");
   CHECK(cmds.back().name == "set_multiple_targets");
@@ -114,7 +125,7 @@ TEST_CASE("a Micro Maestro gets six Set Target commands, never Set Multiple Targ
                                       Target::quarter_us(6000), Target::quarter_us(7000),
                                       Target::quarter_us(8000), Target::quarter_us(4500)};
   CHECK(link.send_targets(targets) == WriteResult::sent);
-  const auto cmds = received_commands(peer);
+  const auto cmds = received_commands(peer, 18);
   REQUIRE(cmds.size() == 12 + 6);
   for (int ch = 0; ch < 6; ++ch) {
     const DecodedCommand& c = cmds[static_cast<std::size_t>(12 + ch)];
@@ -136,7 +147,7 @@ TEST_CASE("Pololu-protocol addressing reaches the device number configured") {
   MaestroLink link(port, config);
   link.send_targets(neutral);
   link.go_home();
-  const auto cmds = received_commands(peer);
+  const auto cmds = received_commands(peer, 14);
   REQUIRE(cmds.size() == 14);
   for (const auto& c : cmds) CHECK(c.device == 7);
   CHECK(cmds.back().name == "go_home");
@@ -164,7 +175,7 @@ TEST_CASE("release_servos is the one way to send target 0") {
   targets[0] = Target::stop_pulses();
   CHECK(link.send_targets(targets) == WriteResult::dropped);  // below min_target
   CHECK(link.release_servos() == WriteResult::sent);
-  const auto cmds = received_commands(peer);
+  const auto cmds = received_commands(peer, 18);
   REQUIRE(cmds.size() == 12 + 6);
   for (std::size_t i = 12; i < cmds.size(); ++i) {
     CHECK(cmds[i].name == "set_target");
@@ -181,13 +192,13 @@ TEST_CASE("Get Errors is polled at a low rate and its reply decoded") {
   MaestroLink link(port, config);
   const auto t0 = SteadyClock::now();
   link.service(t0);
-  auto cmds = received_commands(peer);
+  auto cmds = received_commands(peer, 13);
   REQUIRE(cmds.size() == 13);  // start-up block, then the query
   CHECK(cmds.back().name == "get_errors");
 
   // The peer answers: bits 0-7 = 0x20 (serial timeout), bits 8-15 = 0x01 (program counter).
   peer.write({0x20, 0x01});
-  for (int i = 0; i < 50 && link.counters().error_replies == 0; ++i) {
+  for (int i = 0; i < 3000 && link.counters().error_replies == 0; ++i) {
     link.service(t0 + 1ms);
     ::usleep(1000);
   }
@@ -200,7 +211,7 @@ TEST_CASE("Get Errors is polled at a low rate and its reply decoded") {
   link.service(t0 + 499ms);  // not due yet
   CHECK(peer.read_all().empty());
   link.service(t0 + 500ms);
-  cmds = received_commands(peer);
+  cmds = received_commands(peer, 1);
   REQUIRE(cmds.size() == 1);
   CHECK(cmds[0].name == "get_errors");
 
@@ -219,10 +230,10 @@ TEST_CASE("Get Position: query decoded by the peer, reply low byte then high byt
   config.error_poll_period = 10s;
   MaestroLink link(port, config);
   const auto t0 = SteadyClock::now();
-  link.service(t0);  // start-up and the first Get Errors
-  peer.read_all();
+  link.service(t0);             // start-up and the first Get Errors
+  received_commands(peer, 13);  // start-up and Get Errors
   peer.write({0x00, 0x00});
-  for (int i = 0; i < 50 && link.counters().error_replies == 0; ++i) {
+  for (int i = 0; i < 3000 && link.counters().error_replies == 0; ++i) {
     link.service(t0);
     ::usleep(1000);
   }
@@ -232,12 +243,12 @@ TEST_CASE("Get Position: query decoded by the peer, reply low byte then high byt
   CHECK_FALSE(link.position(3).has_value());
   REQUIRE(link.request_position(3, t0));
   CHECK_FALSE(link.request_position(4, t0));  // one question at a time
-  const auto cmds = received_commands(peer);
+  const auto cmds = received_commands(peer, 1);
   REQUIRE(cmds.size() == 1);
   CHECK(cmds[0].name == "get_position");
   CHECK(cmds[0].channel == 3);
   peer.write({0x70, 0x17});  // 0x1770 = 6000 quarter-us = 1500 us
-  for (int i = 0; i < 50 && !link.position(3).has_value(); ++i) {
+  for (int i = 0; i < 3000 && !link.position(3).has_value(); ++i) {
     link.service(t0);
     ::usleep(1000);
   }
@@ -246,7 +257,7 @@ TEST_CASE("Get Position: query decoded by the peer, reply low byte then high byt
 
   // A byte nobody asked for is counted and ignored.
   peer.write({0x55});
-  for (int i = 0; i < 50 && link.counters().unexpected_bytes == 0; ++i) {
+  for (int i = 0; i < 3000 && link.counters().unexpected_bytes == 0; ++i) {
     link.service(t0);
     ::usleep(1000);
   }

@@ -87,7 +87,7 @@ TEST_CASE("a pty peer receives exactly the frame's bytes, control characters inc
   SerialPort port(config_for(peer.slave_path()));
   REQUIRE(port.state() == LinkState::connected);
   CHECK(port.write_frame(frame.view()) == WriteResult::sent);
-  const std::vector<std::uint8_t> received = peer.read_all();
+  const std::vector<std::uint8_t> received = peer.read_at_least(15);
   CHECK(received == control_character_frame);
   CHECK(port.counters().frames_sent == 1);
   CHECK(port.counters().frames_dropped == 0);
@@ -105,7 +105,7 @@ TEST_CASE("bytes from the peer arrive untranslated and are not echoed back") {
   peer.write(reply);
   std::vector<std::uint8_t> got;
   std::array<std::uint8_t, 64> buf{};
-  for (int i = 0; i < 20 && got.size() < reply.size(); ++i) {
+  for (int i = 0; i < 60 && got.size() < reply.size(); ++i) {
     const std::size_t n = port.read(buf, 50ms);
     got.insert(got.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n));
   }
@@ -122,7 +122,7 @@ TEST_CASE("a closed peer is detected, counted, and the port reconnects when one 
   REQUIRE(port.state() == LinkState::connected);
   const auto frame = encode_control_character_frame();
   CHECK(port.write_frame(frame.view()) == WriteResult::sent);
-  CHECK(first.read_all() == control_character_frame);
+  CHECK(first.read_at_least(15) == control_character_frame);
 
   first.close();  // the cable is pulled
   const auto lost_at = aw::comms::SteadyClock::now();
@@ -149,7 +149,7 @@ TEST_CASE("a closed peer is detected, counted, and the port reconnects when one 
   CHECK(port.counters().connects == 2);
 
   CHECK(port.write_frame(frame.view()) == WriteResult::sent);
-  CHECK(second.read_all() == control_character_frame);  // once, and only the new frame
+  CHECK(second.read_at_least(15) == control_character_frame);  // once, and only the new frame
   CHECK(port.counters().frames_sent == 2);
   CHECK(port.counters().frames_dropped == 1);
   CHECK(port.counters().disconnects == 1);
@@ -207,16 +207,17 @@ TEST_CASE("a peer that stops reading: frames are dropped and counted, none cut o
 
   // The peer reads again: the pending tail, if any, goes first, then later frames.
   std::vector<std::uint8_t> received;
-  for (int i = 0; i < 200; ++i) {
+  const auto give_up = aw::comms::SteadyClock::now() + 5s;
+  while ((port.has_pending_tail() || received.size() < 15 * c.frames_sent) &&
+         aw::comms::SteadyClock::now() < give_up) {
     const auto chunk = peer.read_all(5ms);
     received.insert(received.end(), chunk.begin(), chunk.end());
     port.service();
-    if (chunk.empty() && !port.has_pending_tail()) break;
   }
   CHECK_FALSE(port.has_pending_tail());
   ++submitted;
   CHECK(port.write_frame(frame_for(submitted).view()) == WriteResult::sent);
-  const auto last = peer.read_all();
+  const auto last = peer.read_at_least(15);
   received.insert(received.end(), last.begin(), last.end());
 
   CHECK(c.frames_sent + c.frames_dropped == submitted);
