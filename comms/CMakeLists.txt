@@ -1,3 +1,8 @@
 aw_add_library(comms
-  SOURCES maestro.cpp
+  SOURCES
+    input_mapping.cpp
+    joystick.cpp
+    maestro.cpp
+    maestro_link.cpp
+    serial_port.cpp
   DEPS aeroworks::common CycloneDDS::ddsc SDL2::SDL2 Threads::Threads)
