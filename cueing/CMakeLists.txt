@@ -1,3 +1,3 @@
 aw_add_library(cueing
-  SOURCES digital_filter.cpp
+  SOURCES digital_filter.cpp filter_cascade.cpp integrator.cpp filter_design.cpp
   DEPS aeroworks::common aeroworks::platform Eigen3::Eigen)
