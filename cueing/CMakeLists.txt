@@ -1,3 +1,4 @@
 aw_add_library(cueing
   SOURCES digital_filter.cpp filter_cascade.cpp integrator.cpp filter_design.cpp
+          washout_params.cpp classical_washout.cpp
   DEPS aeroworks::common aeroworks::platform Eigen3::Eigen)

@@ -1,0 +1,167 @@
+#include "cueing/classical_washout.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace aw::cueing {
+
+namespace {
+
+double scaled_limited(const ChannelGain& g, double x) {
+  return std::clamp(g.scale * x, -g.limit, g.limit);
+}
+
+bool finite(const Eigen::Vector3d& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+// Translational-channel input a_W = L_IS f + g_W: the head's acceleration with gravity
+// removed, in W, for the cab attitude beta.
+Eigen::Vector3d inertial_acceleration(const WashoutParams& p, const platform::Pose& pose,
+                                      const Eigen::Vector3d& f) {
+  return platform::rotation_wb(pose) * f + Eigen::Vector3d(0.0, 0.0, p.gravity_mps2);
+}
+
+// Restarts the high-pass filters in the steady state of a constant input (output zero), so
+// a sustained input present at start or resume is not cued as a step.
+void seed_high_pass(const WashoutParams& p, WashoutState& s, const WashoutInput& in,
+                    const platform::Pose& pose) {
+  const Eigen::Vector3d a = inertial_acceleration(p, pose, in.f_head_b_mps2);
+  for (std::size_t i = 0; i < 3; ++i) {
+    set_steady_state(p.translational_high_pass[i], s.translational_high_pass[i],
+                     scaled_limited(p.translational[i], a[static_cast<Eigen::Index>(i)]));
+    set_steady_state(
+        p.rotational_high_pass[i], s.rotational_high_pass[i],
+        scaled_limited(p.rotational[i], in.omega_b_radps[static_cast<Eigen::Index>(i)]));
+  }
+}
+
+}  // namespace
+
+Eigen::Matrix3d body_to_euler_rates(double roll, double pitch) {
+  const double sr = std::sin(roll), cr = std::cos(roll);
+  const double tp = std::tan(pitch), cp = std::cos(pitch);
+  Eigen::Matrix3d t;
+  t << 1.0, sr * tp, cr * tp,  //
+      0.0, cr, -sr,            //
+      0.0, sr / cp, cr / cp;
+  return t;
+}
+
+Eigen::Matrix3d euler_to_body_rates(double roll, double pitch) {
+  const double sr = std::sin(roll), cr = std::cos(roll);
+  const double sp = std::sin(pitch), cp = std::cos(pitch);
+  Eigen::Matrix3d t;
+  t << 1.0, 0.0, -sp,    //
+      0.0, cr, sr * cp,  //
+      0.0, -sr, cr * cp;
+  return t;
+}
+
+WashoutState make_washout_state(const WashoutParams& p) {
+  WashoutState s;
+  s.integrator = integrator(p.integrator, p.sample_period_s());
+  for (std::size_t i = 0; i < 3; ++i) {
+    s.translational_high_pass[i] = make_memory(p.translational_high_pass[i]);
+    s.rotational_high_pass[i] = make_memory(p.rotational_high_pass[i]);
+    s.velocity[i] = make_memory(s.integrator);
+    s.position[i] = make_memory(s.integrator);
+    s.euler_angle[i] = make_memory(s.integrator);
+  }
+  for (std::size_t i = 0; i < 2; ++i) s.tilt_low_pass[i] = make_memory(p.tilt_low_pass[i]);
+  s.last.f_cue_b_mps2 = {0.0, 0.0, -p.gravity_mps2};
+  s.last.f_head_b_mps2 = {0.0, 0.0, -p.gravity_mps2};
+  return s;
+}
+
+WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const WashoutInput& in) {
+  if (!finite(in.f_head_b_mps2) || !finite(in.omega_b_radps)) {
+    ++s.fault_count;
+    s.last.fault_count = s.fault_count;
+    WashoutOutput held = s.last;
+    held.held = true;
+    return held;
+  }
+  if (in.paused) {
+    s.paused = true;
+    WashoutOutput held = s.last;
+    held.held = true;
+    return held;
+  }
+  const platform::Pose previous = s.last.pose;
+  if (!s.started) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      set_steady_state(p.tilt_low_pass[i], s.tilt_low_pass[i], 0.0);
+    }
+    seed_high_pass(p, s, in, previous);
+    s.started = true;
+  } else if (s.paused) {
+    seed_high_pass(p, s, in, previous);
+  }
+  s.paused = false;
+
+  const double t = p.sample_period_s();
+  const double g = p.gravity_mps2;
+  WashoutOutput out;
+  out.f_head_b_mps2 = in.f_head_b_mps2;
+  out.omega_b_radps = in.omega_b_radps;
+
+  // Translational channel.
+  const Eigen::Vector3d a_w = inertial_acceleration(p, previous, in.f_head_b_mps2);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    const double a = scaled_limited(p.translational[i], a_w[e]);
+    out.a_hp_w_mps2[e] =
+        cascade_step(p.translational_high_pass[i], s.translational_high_pass[i], a);
+    out.v_w_mps[e] = filter_step(s.integrator, s.velocity[i], out.a_hp_w_mps2[e]);
+    out.pose.p_w_m[e] = filter_step(s.integrator, s.position[i], out.v_w_mps[e]);
+  }
+
+  // Tilt coordination: gravity in the tilted cab supplies the sustained f_x, f_y.
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    out.f_lp_b_mps2[e] = cascade_step(p.tilt_low_pass[i], s.tilt_low_pass[i],
+                                      scaled_limited(p.tilt[i], in.f_head_b_mps2[e]));
+  }
+  const double lim = p.tilt_angle_limit_rad;
+  const double pitch_target =
+      std::clamp(std::asin(std::clamp(out.f_lp_b_mps2.x() / g, -1.0, 1.0)), -lim, lim);
+  const double roll_target =
+      std::clamp(-std::asin(std::clamp(out.f_lp_b_mps2.y() / g, -1.0, 1.0)), -lim, lim);
+  const double step_max = p.tilt_rate_limit_radps * t;
+  const Eigen::Vector2d tilt_before = s.last.tilt_rad;
+  out.tilt_rad.x() =
+      tilt_before.x() + std::clamp(roll_target - tilt_before.x(), -step_max, step_max);
+  out.tilt_rad.y() =
+      tilt_before.y() + std::clamp(pitch_target - tilt_before.y(), -step_max, step_max);
+
+  // Rotational channel: high-passed body rates, turned into Euler rates, integrated.
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    out.omega_hp_radps[e] = cascade_step(p.rotational_high_pass[i], s.rotational_high_pass[i],
+                                         scaled_limited(p.rotational[i], in.omega_b_radps[e]));
+  }
+  const Eigen::Vector3d euler_rates =
+      body_to_euler_rates(previous.roll_rad, previous.pitch_rad) * out.omega_hp_radps;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    out.beta_rot_rad[e] = filter_step(s.integrator, s.euler_angle[i], euler_rates[e]);
+  }
+
+  out.pose.roll_rad = out.beta_rot_rad.x() + out.tilt_rad.x();
+  out.pose.pitch_rad = out.beta_rot_rad.y() + out.tilt_rad.y();
+  out.pose.yaw_rad = out.beta_rot_rad.z();
+
+  // The cue as the pilot's head receives it.
+  out.f_cue_b_mps2 = platform::rotation_wb(out.pose).transpose() *
+                     (out.a_hp_w_mps2 - Eigen::Vector3d(0.0, 0.0, g));
+  const Eigen::Vector3d beta_rate((out.pose.roll_rad - previous.roll_rad) / t,
+                                  (out.pose.pitch_rad - previous.pitch_rad) / t,
+                                  (out.pose.yaw_rad - previous.yaw_rad) / t);
+  out.omega_cue_b_radps = euler_to_body_rates(out.pose.roll_rad, out.pose.pitch_rad) * beta_rate;
+  out.fault_count = s.fault_count;
+  s.last = out;
+  return out;
+}
+
+}  // namespace aw::cueing

@@ -1,0 +1,218 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "common/units.hpp"
+#include "cueing/classical_washout.hpp"
+#include "platform/pose.hpp"
+#include "washout_fixtures.hpp"
+
+using namespace aw::cueing;
+using aw::cueing::test::washout_params;
+using aw::cueing::test::washout_yaml;
+using aw::units::deg;
+using aw::units::g0;
+
+namespace {
+
+WashoutInput at_rest() {
+  WashoutInput in;
+  in.f_head_b_mps2 = {0.0, 0.0, -g0};
+  return in;
+}
+
+// Runs `seconds` of a constant input after one frame at rest; returns the last output.
+WashoutOutput run(const WashoutParams& p, WashoutState& s, const WashoutInput& in, double seconds) {
+  WashoutOutput out;
+  const int frames = static_cast<int>(std::lround(seconds * p.sample_rate_hz));
+  for (int n = 0; n < frames; ++n) out = washout_step(p, s, in);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a sustained specific force: 3rd-order high-pass returns the head to neutral") {
+  const WashoutParams p = washout_params(washout_yaml(3));
+  WashoutState s = make_washout_state(p);
+  washout_step(p, s, at_rest());
+  WashoutInput in = at_rest();
+  const double f = 1.5;
+  in.f_head_b_mps2.x() = f;
+  // Onset: the head first moves forward, the direction of the felt acceleration.
+  const WashoutOutput early = run(p, s, in, 0.5);
+  CHECK(early.pose.p_w_m.x() > 0.005);
+  double max_tilt_rate = 0.0;
+  double previous_pitch = early.tilt_rad.y();
+  WashoutOutput out;
+  for (int n = 0; n < 120 * 40; ++n) {
+    out = washout_step(p, s, in);
+    max_tilt_rate = std::max(max_tilt_rate, std::abs(out.tilt_rad.y() - previous_pitch) * 40.0);
+    previous_pitch = out.tilt_rad.y();
+  }
+  CHECK(std::abs(out.pose.p_w_m.x()) < 1e-4);
+  CHECK(std::abs(out.pose.p_w_m.z()) < 1e-4);
+  CHECK(std::abs(out.pose.pitch_rad - std::asin(f / g0)) < 0.1 * deg);
+  CHECK(max_tilt_rate <= 3.0 * deg * (1.0 + 1e-12));
+  CHECK(max_tilt_rate > 2.9 * deg);  // the limit was active
+}
+
+TEST_CASE("a sustained specific force: 2nd-order high-pass leaves the offset f / wn^2") {
+  SUBCASE("without tilt coordination the input reaches the high-pass unchanged") {
+    const WashoutParams p = washout_params(washout_yaml(2, 0.0));
+    WashoutState s = make_washout_state(p);
+    washout_step(p, s, at_rest());
+    WashoutInput in = at_rest();
+    in.f_head_b_mps2.y() = -0.8;
+    const WashoutOutput out = run(p, s, in, 60.0);
+    CHECK(out.pose.p_w_m.y() == doctest::Approx(-0.8 / (2.5 * 2.5)).epsilon(1e-4));
+    CHECK(out.pose.roll_rad == 0.0);
+  }
+  SUBCASE("with tilt the residual L_IS f + g of the tilted cab is what is offset") {
+    // Settled pitch theta = asin(f/g): a_W,x = f cos(theta) - g sin(theta) = f (cos - 1).
+    const WashoutParams p = washout_params(washout_yaml(2, 1.0));
+    WashoutState s = make_washout_state(p);
+    washout_step(p, s, at_rest());
+    WashoutInput in = at_rest();
+    const double f = 1.2;
+    in.f_head_b_mps2.x() = f;
+    const WashoutOutput out = run(p, s, in, 90.0);
+    const double theta = std::asin(f / g0);
+    CHECK(out.pose.pitch_rad == doctest::Approx(theta).epsilon(1e-9));
+    CHECK(out.pose.p_w_m.x() ==
+          doctest::Approx(f * (std::cos(theta) - 1.0) / (2.5 * 2.5)).epsilon(1e-3));
+  }
+}
+
+TEST_CASE("a constant angular rate: the platform angle starts the right way, then returns") {
+  for (int axis = 0; axis < 3; ++axis) {
+    const WashoutParams p = washout_params(washout_yaml(3));
+    WashoutState s = make_washout_state(p);
+    washout_step(p, s, at_rest());
+    WashoutInput in = at_rest();
+    const double rate = (axis == 1 ? -10.0 : 10.0) * deg;
+    in.omega_b_radps[axis] = rate;
+    const auto angle = [axis](const WashoutOutput& o) {
+      return axis == 0 ? o.pose.roll_rad : axis == 1 ? o.pose.pitch_rad : o.pose.yaw_rad;
+    };
+    const WashoutOutput first = washout_step(p, s, in);
+    CAPTURE(axis);
+    CHECK(angle(first) * rate > 0.0);
+    CHECK(first.omega_cue_b_radps[axis] * rate > 0.0);
+    // HP2 (zeta 1, wn 1) then 1/s: angle(t) = rate t e^{-t}, peak rate / e at t = 1 s.
+    const WashoutOutput peak = run(p, s, in, 1.0 - 1.0 / 40.0);
+    CHECK(angle(peak) == doctest::Approx(rate / std::numbers::e).epsilon(0.01));
+    const WashoutOutput late = run(p, s, in, 30.0);
+    CHECK(std::abs(angle(late)) < 1e-4 * deg * 100);
+  }
+}
+
+TEST_CASE("at low frequency the tilted cab gives the pilot the aircraft's specific force") {
+  // Settled tilt: the cab's gravity in body axes, R^T (0, 0, -g), equals the aircraft's f_x
+  // and f_y (for a single axis exactly; with both, roll after pitch gives f_y cos(theta)).
+  const WashoutParams p = washout_params(washout_yaml(3));
+  for (const auto& [fx, fy] : {std::pair{1.0, 0.0}, std::pair{0.0, -1.3}, std::pair{0.9, 0.7}}) {
+    WashoutState s = make_washout_state(p);
+    washout_step(p, s, at_rest());
+    WashoutInput in = at_rest();
+    in.f_head_b_mps2 = {fx, fy, -std::sqrt(g0 * g0 - fx * fx - fy * fy)};
+    const WashoutOutput out = run(p, s, in, 150.0);
+    const double theta = std::asin(fx / g0);
+    CAPTURE(fx);
+    CAPTURE(fy);
+    CHECK(out.f_cue_b_mps2.x() == doctest::Approx(fx).epsilon(1e-6).scale(1.0));
+    CHECK(out.f_cue_b_mps2.y() == doctest::Approx(fy * std::cos(theta)).epsilon(1e-6).scale(1.0));
+    // The felt magnitude is gravity's: |f_cue| = g.
+    CHECK(out.f_cue_b_mps2.norm() == doctest::Approx(g0).epsilon(1e-6));
+    // Independent check of the cue from the pose alone.
+    const Eigen::Vector3d gravity_in_cab =
+        aw::platform::rotation_wb(out.pose).transpose() * Eigen::Vector3d(0, 0, -g0);
+    CHECK((gravity_in_cab - out.f_cue_b_mps2).norm() < 1e-5);
+  }
+}
+
+TEST_CASE("non-finite input never reaches the output: the last valid state is held") {
+  const WashoutParams p = washout_params(washout_yaml(3));
+  WashoutState clean = make_washout_state(p);
+  WashoutState faulty = make_washout_state(p);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  int faults = 0;
+  for (int n = 0; n < 400; ++n) {
+    WashoutInput in = at_rest();
+    in.f_head_b_mps2.x() = 2.0 * std::sin(0.05 * n);
+    in.omega_b_radps.z() = 0.2 * std::cos(0.03 * n);
+    const WashoutOutput expected = washout_step(p, clean, in);
+    if (n % 37 == 5) {
+      WashoutInput bad = in;
+      if (n % 3 == 0) bad.f_head_b_mps2.y() = nan;
+      if (n % 3 == 1) bad.omega_b_radps.x() = -inf;
+      if (n % 3 == 2) bad.f_head_b_mps2.z() = inf;
+      const WashoutOutput held = washout_step(p, faulty, bad);
+      ++faults;
+      CHECK(held.held);
+      CHECK(held.fault_count == static_cast<std::uint64_t>(faults));
+      CHECK(std::isfinite(held.pose.p_w_m.norm() + held.pose.roll_rad + held.pose.pitch_rad +
+                          held.pose.yaw_rad));
+    }
+    // The faulty run skipped the bad frames and otherwise matches the clean one exactly.
+    const WashoutOutput got = washout_step(p, faulty, in);
+    CHECK(got.pose.p_w_m == expected.pose.p_w_m);
+    CHECK(got.pose.pitch_rad == expected.pose.pitch_rad);
+    CHECK(got.pose.yaw_rad == expected.pose.yaw_rad);
+  }
+  CHECK(faulty.fault_count == static_cast<std::uint64_t>(faults));
+}
+
+TEST_CASE("pause freezes the pose and resume continues without a jump") {
+  const WashoutParams p = washout_params(washout_yaml(3));
+  WashoutState s = make_washout_state(p);
+  washout_step(p, s, at_rest());
+  WashoutInput in = at_rest();
+  in.f_head_b_mps2.x() = 2.0;
+  in.omega_b_radps.x() = 15.0 * deg;
+  const WashoutOutput before = run(p, s, in, 0.8);
+  WashoutInput paused = in;
+  paused.paused = true;
+  paused.f_head_b_mps2.x() = -3.0;  // the aircraft is repositioned while paused
+  paused.omega_b_radps.x() = -20.0 * deg;
+  for (int n = 0; n < 80; ++n) {
+    const WashoutOutput frozen = washout_step(p, s, paused);
+    CHECK(frozen.held);
+    CHECK(frozen.pose.p_w_m == before.pose.p_w_m);
+    CHECK(frozen.pose.roll_rad == before.pose.roll_rad);
+  }
+  WashoutInput resumed = paused;
+  resumed.paused = false;
+  const WashoutOutput after = washout_step(p, s, resumed);
+  const double t = 1.0 / 40.0;
+  // Position moves at most by the held velocity plus half a frame of the held acceleration.
+  CHECK((after.pose.p_w_m - before.pose.p_w_m).norm() <=
+        before.v_w_mps.norm() * t + before.a_hp_w_mps2.norm() * t * t + 1e-12);
+  // Tilt moves at most at its rate limit; the rotational part at its last rate.
+  CHECK(std::abs(after.tilt_rad.y() - before.tilt_rad.y()) <= 3.0 * deg * t + 1e-12);
+  CHECK(std::abs(after.pose.roll_rad - before.pose.roll_rad) <=
+        (3.0 * deg + std::abs(before.omega_cue_b_radps.x())) * t + 1e-6);
+}
+
+TEST_CASE("the same IIR set gives the same motion at 40 Hz and 400 Hz") {
+  const auto trajectory_at = [](double fs) {
+    const WashoutParams p = washout_params(washout_yaml(3), fs);
+    WashoutState s = make_washout_state(p);
+    washout_step(p, s, at_rest());
+    WashoutInput in = at_rest();
+    in.f_head_b_mps2.x() = 1.0;
+    in.omega_b_radps.y() = 8.0 * deg;
+    return run(p, s, in, 1.5);
+  };
+  const WashoutOutput slow = trajectory_at(40.0), fast = trajectory_at(400.0);
+  CHECK(slow.pose.p_w_m.x() == doctest::Approx(fast.pose.p_w_m.x()).epsilon(0.02));
+  CHECK(slow.pose.pitch_rad == doctest::Approx(fast.pose.pitch_rad).epsilon(0.02));
+}
+
+TEST_CASE("Euler-rate transforms are inverse to each other and the identity when level") {
+  const Eigen::Matrix3d t = body_to_euler_rates(0.2, -0.15);
+  CHECK((t * euler_to_body_rates(0.2, -0.15) - Eigen::Matrix3d::Identity()).norm() < 1e-14);
+  CHECK((body_to_euler_rates(0.0, 0.0) - Eigen::Matrix3d::Identity()).norm() == 0.0);
+}
