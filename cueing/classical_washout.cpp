@@ -36,26 +36,40 @@ void seed_high_pass(const WashoutParams& p, WashoutState& s, const WashoutInput&
   }
 }
 
-}  // namespace
+// Roll and pitch sines and cosines read from R_wb = Rz Ry Rx (third row:
+// -sin(pitch), cos(pitch) sin(roll), cos(pitch) cos(roll)), saving the trigonometry.
+struct RollPitch {
+  double sr, cr, sp, cp;
+};
+RollPitch roll_pitch_of(const Eigen::Matrix3d& r) {
+  const double cp = std::hypot(r(2, 1), r(2, 2));
+  return {r(2, 1) / cp, r(2, 2) / cp, -r(2, 0), cp};
+}
 
-Eigen::Matrix3d body_to_euler_rates(double roll, double pitch) {
-  const double sr = std::sin(roll), cr = std::cos(roll);
-  const double tp = std::tan(pitch), cp = std::cos(pitch);
+Eigen::Matrix3d to_euler_rates(const RollPitch& a) {
   Eigen::Matrix3d t;
-  t << 1.0, sr * tp, cr * tp,  //
-      0.0, cr, -sr,            //
-      0.0, sr / cp, cr / cp;
+  t << 1.0, a.sr * a.sp / a.cp, a.cr * a.sp / a.cp,  //
+      0.0, a.cr, -a.sr,                              //
+      0.0, a.sr / a.cp, a.cr / a.cp;
   return t;
 }
 
-Eigen::Matrix3d euler_to_body_rates(double roll, double pitch) {
-  const double sr = std::sin(roll), cr = std::cos(roll);
-  const double sp = std::sin(pitch), cp = std::cos(pitch);
+Eigen::Matrix3d to_body_rates(const RollPitch& a) {
   Eigen::Matrix3d t;
-  t << 1.0, 0.0, -sp,    //
-      0.0, cr, sr * cp,  //
-      0.0, -sr, cr * cp;
+  t << 1.0, 0.0, -a.sp,        //
+      0.0, a.cr, a.sr * a.cp,  //
+      0.0, -a.sr, a.cr * a.cp;
   return t;
+}
+
+}  // namespace
+
+Eigen::Matrix3d body_to_euler_rates(double roll, double pitch) {
+  return to_euler_rates({std::sin(roll), std::cos(roll), std::sin(pitch), std::cos(pitch)});
+}
+
+Eigen::Matrix3d euler_to_body_rates(double roll, double pitch) {
+  return to_body_rates({std::sin(roll), std::cos(roll), std::sin(pitch), std::cos(pitch)});
 }
 
 WashoutState make_washout_state(const WashoutParams& p) {
@@ -89,6 +103,7 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
     return held;
   }
   const platform::Pose previous = s.last.pose;
+  const Eigen::Matrix3d r_previous = s.r_wb;
   if (!s.started) {
     for (std::size_t i = 0; i < 2; ++i) {
       set_steady_state(p.tilt_low_pass[i], s.tilt_low_pass[i], 0.0);
@@ -107,7 +122,8 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
   out.omega_b_radps = in.omega_b_radps;
 
   // Translational channel.
-  const Eigen::Vector3d a_w = inertial_acceleration(p, previous, in.f_head_b_mps2);
+  const Eigen::Vector3d a_w =
+      r_previous * in.f_head_b_mps2 + Eigen::Vector3d(0.0, 0.0, p.gravity_mps2);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto e = static_cast<Eigen::Index>(i);
     const double a = scaled_limited(p.translational[i], a_w[e]);
@@ -142,7 +158,7 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
                                          scaled_limited(p.rotational[i], in.omega_b_radps[e]));
   }
   const Eigen::Vector3d euler_rates =
-      body_to_euler_rates(previous.roll_rad, previous.pitch_rad) * out.omega_hp_radps;
+      to_euler_rates(roll_pitch_of(r_previous)) * out.omega_hp_radps;
   for (std::size_t i = 0; i < 3; ++i) {
     const auto e = static_cast<Eigen::Index>(i);
     out.beta_rot_rad[e] = filter_step(s.integrator, s.euler_angle[i], euler_rates[e]);
@@ -153,12 +169,12 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
   out.pose.yaw_rad = out.beta_rot_rad.z();
 
   // The cue as the pilot's head receives it.
-  out.f_cue_b_mps2 = platform::rotation_wb(out.pose).transpose() *
-                     (out.a_hp_w_mps2 - Eigen::Vector3d(0.0, 0.0, g));
+  s.r_wb = platform::rotation_wb(out.pose);
+  out.f_cue_b_mps2 = s.r_wb.transpose() * (out.a_hp_w_mps2 - Eigen::Vector3d(0.0, 0.0, g));
   const Eigen::Vector3d beta_rate((out.pose.roll_rad - previous.roll_rad) / t,
                                   (out.pose.pitch_rad - previous.pitch_rad) / t,
                                   (out.pose.yaw_rad - previous.yaw_rad) / t);
-  out.omega_cue_b_radps = euler_to_body_rates(out.pose.roll_rad, out.pose.pitch_rad) * beta_rate;
+  out.omega_cue_b_radps = to_body_rates(roll_pitch_of(s.r_wb)) * beta_rate;
   out.fault_count = s.fault_count;
   s.last = out;
   return out;

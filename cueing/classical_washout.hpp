@@ -71,6 +71,7 @@ struct WashoutState {
   std::array<FilterMemory, 3> euler_angle;
   FilterCoefficients integrator;  // the sampled 1/s shared by every channel
   WashoutOutput last;
+  Eigen::Matrix3d r_wb = Eigen::Matrix3d::Identity();  // R_wb of last.pose (L_IS)
   bool started = false;  // the first valid input sets the filters' steady state
   bool paused = false;
   std::uint64_t fault_count = 0;

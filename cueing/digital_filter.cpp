@@ -34,6 +34,24 @@ FilterMemory make_memory(const FilterCoefficients& c) {
 double filter_step(const FilterCoefficients& c, FilterMemory& m, double input) {
   // Direct form II transposed: y = b0 x + z0; z_i = b_{i+1} x + z_{i+1} - a_{i+1} y.
   const std::size_t order = m.z.size();
+  double* z = m.z.data();
+  const double* b = c.b.data();
+  const double* a = c.a.data();
+  // First- and second-order sections (integrators, biquads) are almost every stage in the
+  // washout: unrolled, the same arithmetic as the loop below.
+  if (order == 1) {
+    const double y = b[0] * input + z[0];
+    z[0] = b[1] * input - a[1] * y;
+    m.y = y;
+    return y;
+  }
+  if (order == 2) {
+    const double y = b[0] * input + z[0];
+    z[0] = b[1] * input + z[1] - a[1] * y;
+    z[1] = b[2] * input - a[2] * y;
+    m.y = y;
+    return y;
+  }
   const double y = c.b[0] * input + (order > 0 ? m.z[0] : 0.0);
   for (std::size_t i = 0; i < order; ++i) {
     const double next_z = (i + 1 < order) ? m.z[i + 1] : 0.0;

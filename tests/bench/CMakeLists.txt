@@ -9,3 +9,5 @@ function(aw_add_benchmark name)
 endfunction()
 
 aw_add_benchmark(bench_maestro SOURCES bench_maestro.cpp DEPS aeroworks::comms)
+aw_add_benchmark(bench_cueing SOURCES bench_cueing.cpp DEPS aeroworks::cueing)
+target_compile_definitions(bench_cueing PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
