@@ -4,6 +4,8 @@
 #include <string>
 
 #include "common/units.hpp"
+#include "cueing/classical_washout.hpp"
+#include "cueing/cue_scoring.hpp"
 #include "cueing/filter_cascade.hpp"
 #include "cueing/integrator.hpp"
 #include "cueing/washout_params.hpp"
@@ -89,4 +91,28 @@ TEST_CASE("thesis-fir.yaml holds the 9th-order FIR filters and only runs at 40 H
     CHECK(msg.find(": design_sample_rate_hz: this set was designed for 40 Hz") !=
           std::string::npos);
   }
+}
+
+TEST_CASE("scores rank the sets: the larger platform cues a take-off surge more faithfully") {
+  // Thesis 8.7.1: brakes released, the specific force steps to 3 m/s^2 forward and stays.
+  const auto surge_scores = [](const std::string& file) {
+    const WashoutParams p = load_washout(data_file(file), 60.0);
+    WashoutState s = make_washout_state(p);
+    const VestibularModel model = make_vestibular_model(p.perception, p.sample_rate_hz);
+    ScoringState scoring = make_scoring_state(model);
+    for (int n = 0; n < 60 * 30; ++n) {
+      WashoutInput in;
+      if (n >= 60) in.f_head_b_mps2 = {3.0, 0.0, -std::sqrt(9.80665 * 9.80665 - 9.0)};
+      score_frame(model, p.perception, scoring, washout_step(p, s, in));
+    }
+    return scores(scoring, p.sample_period_s()).specific_force[0];
+  };
+  const ChannelScore small = surge_scores("classical.yaml");
+  const ChannelScore large = surge_scores("full-size.yaml");
+  CHECK(large.rms_error < small.rms_error);
+  CAPTURE(small.rms_error);
+  CAPTURE(large.rms_error);
+  CHECK(small.correlation > 0.0);
+  CHECK(large.correlation > 0.0);
+  CHECK(large.false_cue_count == 0);
 }
