@@ -11,8 +11,16 @@ double scaled_limited(const ChannelGain& g, double x) {
   return std::clamp(g.scale * x, -g.limit, g.limit);
 }
 
-bool finite(const Eigen::Vector3d& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+// Finite and physically possible: anything beyond 100 g or 50 rad/s is a broken source,
+// treated like NaN rather than clamped into a plausible-looking cue.
+constexpr double max_specific_force_mps2 = 1000.0;
+constexpr double max_angular_rate_radps = 50.0;
+
+bool valid(const Eigen::Vector3d& v, double bound) {
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    if (!(std::abs(v[i]) <= bound)) return false;  // false for NaN too
+  }
+  return true;
 }
 
 // Translational-channel input a_W = L_IS f + g_W: the head's acceleration with gravity
@@ -89,7 +97,8 @@ WashoutState make_washout_state(const WashoutParams& p) {
 }
 
 WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const WashoutInput& in) {
-  if (!finite(in.f_head_b_mps2) || !finite(in.omega_b_radps)) {
+  if (!valid(in.f_head_b_mps2, max_specific_force_mps2) ||
+      !valid(in.omega_b_radps, max_angular_rate_radps)) {
     ++s.fault_count;
     s.last.fault_count = s.fault_count;
     WashoutOutput held = s.last;

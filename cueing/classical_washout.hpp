@@ -19,10 +19,10 @@
 // converts it into the pose of the upper-platform centre and applies the workspace, leg and
 // servo limits; nothing here knows about them.
 //
-// Non-finite input never reaches the output: the step is skipped, the last output is held
-// and the fault is counted. While paused the output is frozen; on resume the high-pass
-// filters restart in the steady state of the new input, so the pose continues from where
-// it stopped without a jump. Units: m, m/s, m/s^2, rad, rad/s, seconds.
+// Non-finite input, or input beyond 1000 m/s^2 or 50 rad/s, never reaches the output: the
+// step is skipped, the last output is held and the fault is counted. While paused the output is
+// frozen; on resume the high-pass filters restart in the steady state of the new input, so the pose
+// continues from where it stopped without a jump. Units: m, m/s, m/s^2, rad, rad/s, seconds.
 #pragma once
 
 #include <Eigen/Core>
@@ -59,7 +59,7 @@ struct WashoutOutput {
   Eigen::Vector3d omega_cue_b_radps = Eigen::Vector3d::Zero();
 
   bool held = false;              // this frame's input was rejected or the run is paused
-  std::uint64_t fault_count = 0;  // non-finite inputs rejected so far
+  std::uint64_t fault_count = 0;  // invalid inputs rejected so far
 };
 
 struct WashoutState {

@@ -148,7 +148,7 @@ TEST_CASE("non-finite input never reaches the output: the last valid state is he
       WashoutInput bad = in;
       if (n % 3 == 0) bad.f_head_b_mps2.y() = nan;
       if (n % 3 == 1) bad.omega_b_radps.x() = -inf;
-      if (n % 3 == 2) bad.f_head_b_mps2.z() = inf;
+      if (n % 3 == 2) bad.f_head_b_mps2.z() = (n % 2 == 0) ? inf : 1e300;  // or absurd
       const WashoutOutput held = washout_step(p, faulty, bad);
       ++faults;
       CHECK(held.held);
