@@ -25,16 +25,15 @@ bool valid(const Eigen::Vector3d& v, double bound) {
 
 // Translational-channel input a_W = L_IS f + g_W: the head's acceleration with gravity
 // removed, in W, for the cab attitude beta.
-Eigen::Vector3d inertial_acceleration(const WashoutParams& p, const platform::Pose& pose,
+Eigen::Vector3d inertial_acceleration(const WashoutParams& p, const Eigen::Matrix3d& l_is,
                                       const Eigen::Vector3d& f) {
-  return platform::rotation_wb(pose) * f + Eigen::Vector3d(0.0, 0.0, p.gravity_mps2);
+  return l_is * f + Eigen::Vector3d(0.0, 0.0, p.gravity_mps2);
 }
 
 // Restarts the high-pass filters in the steady state of a constant input (output zero), so
 // a sustained input present at start or resume is not cued as a step.
-void seed_high_pass(const WashoutParams& p, WashoutState& s, const WashoutInput& in,
-                    const platform::Pose& pose) {
-  const Eigen::Vector3d a = inertial_acceleration(p, pose, in.f_head_b_mps2);
+void seed_high_pass(const WashoutParams& p, WashoutState& s, const WashoutInput& in) {
+  const Eigen::Vector3d a = inertial_acceleration(p, s.r_wb, in.f_head_b_mps2);
   for (std::size_t i = 0; i < 3; ++i) {
     set_steady_state(p.translational_high_pass[i], s.translational_high_pass[i],
                      scaled_limited(p.translational[i], a[static_cast<Eigen::Index>(i)]));
@@ -68,6 +67,53 @@ Eigen::Matrix3d to_body_rates(const RollPitch& a) {
       0.0, a.cr, a.sr * a.cp,  //
       0.0, -a.sr, a.cr * a.cp;
   return t;
+}
+
+void translational_channel(const WashoutParams& p, WashoutState& s, const Eigen::Vector3d& a_w,
+                           WashoutOutput& out) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    const double a = scaled_limited(p.translational[i], a_w[e]);
+    out.a_hp_w_mps2[e] =
+        cascade_step(p.translational_high_pass[i], s.translational_high_pass[i], a);
+    out.v_w_mps[e] = filter_step(s.integrator, s.velocity[i], out.a_hp_w_mps2[e]);
+    out.pose.p_w_m[e] = filter_step(s.integrator, s.position[i], out.v_w_mps[e]);
+  }
+}
+
+// Tilt coordination: gravity in the tilted cab supplies the sustained f_x, f_y.
+void tilt_channel(const WashoutParams& p, WashoutState& s, const Eigen::Vector3d& f,
+                  WashoutOutput& out) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    out.f_lp_b_mps2[e] =
+        cascade_step(p.tilt_low_pass[i], s.tilt_low_pass[i], scaled_limited(p.tilt[i], f[e]));
+  }
+  const double g = p.gravity_mps2;
+  const double lim = p.tilt_angle_limit_rad;
+  const double pitch_target =
+      std::clamp(std::asin(std::clamp(out.f_lp_b_mps2.x() / g, -1.0, 1.0)), -lim, lim);
+  const double roll_target =
+      std::clamp(-std::asin(std::clamp(out.f_lp_b_mps2.y() / g, -1.0, 1.0)), -lim, lim);
+  const double step_max = p.tilt_rate_limit_radps * p.sample_period_s();
+  const Eigen::Vector2d before = s.last.tilt_rad;
+  out.tilt_rad.x() = before.x() + std::clamp(roll_target - before.x(), -step_max, step_max);
+  out.tilt_rad.y() = before.y() + std::clamp(pitch_target - before.y(), -step_max, step_max);
+}
+
+// Rotational channel: high-passed body rates, turned into Euler rates, integrated.
+void rotational_channel(const WashoutParams& p, WashoutState& s, const Eigen::Matrix3d& r_wb,
+                        const Eigen::Vector3d& omega, WashoutOutput& out) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    out.omega_hp_radps[e] = cascade_step(p.rotational_high_pass[i], s.rotational_high_pass[i],
+                                         scaled_limited(p.rotational[i], omega[e]));
+  }
+  const Eigen::Vector3d euler_rates = to_euler_rates(roll_pitch_of(r_wb)) * out.omega_hp_radps;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    out.beta_rot_rad[e] = filter_step(s.integrator, s.euler_angle[i], euler_rates[e]);
+  }
 }
 
 }  // namespace
@@ -112,72 +158,31 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
     return held;
   }
   const platform::Pose previous = s.last.pose;
-  const Eigen::Matrix3d r_previous = s.r_wb;
+  const Eigen::Matrix3d l_is = s.r_wb;  // cab attitude of the previous frame
   if (!s.started) {
     for (std::size_t i = 0; i < 2; ++i) {
       set_steady_state(p.tilt_low_pass[i], s.tilt_low_pass[i], 0.0);
     }
-    seed_high_pass(p, s, in, previous);
+    seed_high_pass(p, s, in);
     s.started = true;
   } else if (s.paused) {
-    seed_high_pass(p, s, in, previous);
+    seed_high_pass(p, s, in);
   }
   s.paused = false;
 
-  const double t = p.sample_period_s();
-  const double g = p.gravity_mps2;
   WashoutOutput out;
   out.f_head_b_mps2 = in.f_head_b_mps2;
   out.omega_b_radps = in.omega_b_radps;
-
-  // Translational channel.
-  const Eigen::Vector3d a_w =
-      r_previous * in.f_head_b_mps2 + Eigen::Vector3d(0.0, 0.0, p.gravity_mps2);
-  for (std::size_t i = 0; i < 3; ++i) {
-    const auto e = static_cast<Eigen::Index>(i);
-    const double a = scaled_limited(p.translational[i], a_w[e]);
-    out.a_hp_w_mps2[e] =
-        cascade_step(p.translational_high_pass[i], s.translational_high_pass[i], a);
-    out.v_w_mps[e] = filter_step(s.integrator, s.velocity[i], out.a_hp_w_mps2[e]);
-    out.pose.p_w_m[e] = filter_step(s.integrator, s.position[i], out.v_w_mps[e]);
-  }
-
-  // Tilt coordination: gravity in the tilted cab supplies the sustained f_x, f_y.
-  for (std::size_t i = 0; i < 2; ++i) {
-    const auto e = static_cast<Eigen::Index>(i);
-    out.f_lp_b_mps2[e] = cascade_step(p.tilt_low_pass[i], s.tilt_low_pass[i],
-                                      scaled_limited(p.tilt[i], in.f_head_b_mps2[e]));
-  }
-  const double lim = p.tilt_angle_limit_rad;
-  const double pitch_target =
-      std::clamp(std::asin(std::clamp(out.f_lp_b_mps2.x() / g, -1.0, 1.0)), -lim, lim);
-  const double roll_target =
-      std::clamp(-std::asin(std::clamp(out.f_lp_b_mps2.y() / g, -1.0, 1.0)), -lim, lim);
-  const double step_max = p.tilt_rate_limit_radps * t;
-  const Eigen::Vector2d tilt_before = s.last.tilt_rad;
-  out.tilt_rad.x() =
-      tilt_before.x() + std::clamp(roll_target - tilt_before.x(), -step_max, step_max);
-  out.tilt_rad.y() =
-      tilt_before.y() + std::clamp(pitch_target - tilt_before.y(), -step_max, step_max);
-
-  // Rotational channel: high-passed body rates, turned into Euler rates, integrated.
-  for (std::size_t i = 0; i < 3; ++i) {
-    const auto e = static_cast<Eigen::Index>(i);
-    out.omega_hp_radps[e] = cascade_step(p.rotational_high_pass[i], s.rotational_high_pass[i],
-                                         scaled_limited(p.rotational[i], in.omega_b_radps[e]));
-  }
-  const Eigen::Vector3d euler_rates =
-      to_euler_rates(roll_pitch_of(r_previous)) * out.omega_hp_radps;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const auto e = static_cast<Eigen::Index>(i);
-    out.beta_rot_rad[e] = filter_step(s.integrator, s.euler_angle[i], euler_rates[e]);
-  }
-
+  translational_channel(p, s, inertial_acceleration(p, l_is, in.f_head_b_mps2), out);
+  tilt_channel(p, s, in.f_head_b_mps2, out);
+  rotational_channel(p, s, l_is, in.omega_b_radps, out);
   out.pose.roll_rad = out.beta_rot_rad.x() + out.tilt_rad.x();
   out.pose.pitch_rad = out.beta_rot_rad.y() + out.tilt_rad.y();
   out.pose.yaw_rad = out.beta_rot_rad.z();
 
   // The cue as the pilot's head receives it.
+  const double t = p.sample_period_s();
+  const double g = p.gravity_mps2;
   s.r_wb = platform::rotation_wb(out.pose);
   out.f_cue_b_mps2 = s.r_wb.transpose() * (out.a_hp_w_mps2 - Eigen::Vector3d(0.0, 0.0, g));
   const Eigen::Vector3d beta_rate((out.pose.roll_rad - previous.roll_rad) / t,
