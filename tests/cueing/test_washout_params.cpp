@@ -1,6 +1,5 @@
 #include <doctest/doctest.h>
 
-#include <regex>
 #include <string>
 
 #include "cueing/washout_params.hpp"
@@ -26,6 +25,19 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
   return text.replace(at, from.size(), to);
+}
+
+// Replaces the filter of the channel whose line begins with `line_start` (fixture lines read
+// "  name: {scale: ..., high_pass: {...}}") by `filter`.
+std::string with_filter(std::string text, const std::string& line_start,
+                        const std::string& filter) {
+  const auto line = text.find(line_start);
+  REQUIRE(line != std::string::npos);
+  const auto end = text.find('\n', line);
+  const auto pass = text.find("_pass: ", line);
+  REQUIRE(pass < end);
+  const auto from = pass + 7;
+  return text.replace(from, end - 1 - from, filter);
 }
 
 // The line (1-based) of the first occurrence of `needle` in `text`.
@@ -63,10 +75,7 @@ TEST_CASE("bad washout files are rejected naming file, line and key") {
   SUBCASE("unstable raw coefficients") {
     const std::string bad =
         "design_sample_rate_hz: 40\n" +
-        std::regex_replace(
-            good, std::regex("roll: \\{scale: 1, limit_degps: 100, high_pass: \\{[^}]*\\}"),
-            "roll: {scale: 1, limit_degps: 100, high_pass: "
-            "{type: coefficients, b: [1, -1], a: [1, -1.05]}");
+        with_filter(good, "  roll:", "{type: coefficients, b: [1, -1], a: [1, -1.05]}");
     const std::string e = error_of(bad);
     const int line = line_of(bad, "roll:");
     CHECK(e.find("test.yaml:" + std::to_string(line) + ": rotational.roll.high_pass: ") !=
@@ -74,9 +83,7 @@ TEST_CASE("bad washout files are rejected naming file, line and key") {
     CHECK(e.find("unstable") != std::string::npos);
   }
   SUBCASE("a FIR filter without the sample rate it was designed for") {
-    const std::string bad = std::regex_replace(
-        good, std::regex("yaw: \\{scale: 1, limit_degps: 100, high_pass: \\{[^}]*\\}"),
-        "yaw: {scale: 1, limit_degps: 100, high_pass: {type: fir, order: 9, cutoff_hz: 1}");
+    const std::string bad = with_filter(good, "  yaw:", "{type: fir, order: 9, cutoff_hz: 1}");
     const std::string e = error_of(bad);
     CHECK(e.find("rotational.yaw.high_pass.type: ") != std::string::npos);
     CHECK(e.find("design_sample_rate_hz") != std::string::npos);
@@ -101,10 +108,7 @@ TEST_CASE("bad washout files are rejected naming file, line and key") {
   SUBCASE("a tilt low-pass that does not pass DC") {
     const std::string bad =
         "design_sample_rate_hz: 40\n" +
-        std::regex_replace(good,
-                           std::regex("x: \\{scale: [0-9.]+, limit_mps2: 5, low_pass: \\{[^}]*\\}"),
-                           "x: {scale: 1, limit_mps2: 5, low_pass: {type: "
-                           "coefficients, b: [0.1], a: [1, -0.8]}");
+        with_filter(good, "  x: {scale: 1.0", "{type: coefficients, b: [0.1], a: [1, -0.8]}");
     const std::string e = error_of(bad);
     CAPTURE(e);
     CHECK(e.find("tilt.x.low_pass: the tilt low-pass must have unit DC gain") != std::string::npos);
