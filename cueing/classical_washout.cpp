@@ -183,7 +183,7 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
   // The cue as the pilot's head receives it.
   const double t = p.sample_period_s();
   const double g = p.gravity_mps2;
-  s.r_wb = platform::rotation_wb(out.pose);
+  s.r_wb = platform::rotation_wb(out.pose.roll_rad, out.pose.pitch_rad, out.pose.yaw_rad);
   out.f_cue_b_mps2 = s.r_wb.transpose() * (out.a_hp_w_mps2 - Eigen::Vector3d(0.0, 0.0, g));
   const Eigen::Vector3d beta_rate((out.pose.roll_rad - previous.roll_rad) / t,
                                   (out.pose.pitch_rad - previous.pitch_rad) / t,

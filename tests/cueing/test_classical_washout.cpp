@@ -127,7 +127,9 @@ TEST_CASE("at low frequency the tilted cab gives the pilot the aircraft's specif
     CHECK(out.f_cue_b_mps2.norm() == doctest::Approx(g0).epsilon(1e-6));
     // Independent check of the cue from the pose alone.
     const Eigen::Vector3d gravity_in_cab =
-        aw::platform::rotation_wb(out.pose).transpose() * Eigen::Vector3d(0, 0, -g0);
+        aw::platform::rotation_wb(out.pose.roll_rad, out.pose.pitch_rad, out.pose.yaw_rad)
+            .transpose() *
+        Eigen::Vector3d(0, 0, -g0);
     CHECK((gravity_in_cab - out.f_cue_b_mps2).norm() < 1e-5);
   }
 }
