@@ -218,3 +218,34 @@ TEST_CASE("Euler-rate transforms are inverse to each other and the identity when
   CHECK((t * euler_to_body_rates(0.2, -0.15) - Eigen::Matrix3d::Identity()).norm() < 1e-14);
   CHECK((body_to_euler_rates(0.0, 0.0) - Eigen::Matrix3d::Identity()).norm() == 0.0);
 }
+
+TEST_CASE("thesis 8.7.4 roll manoeuvre: tilt with the rotation, back, then the opposite sense") {
+  // -15 deg/s roll for 3 s, 6 s steady, +15 deg/s for 3 s. The platform rolls with the
+  // start of each rotation, washes back, and the end of each rotation gives a high-pass
+  // spike and a roll of the opposite sense (thesis Fig. 8.10).
+  const WashoutParams p = washout_params(washout_yaml(3));
+  WashoutState s = make_washout_state(p);
+  washout_step(p, s, at_rest());
+  const auto frame_at = [&](double rate_degps) {
+    WashoutInput in = at_rest();
+    in.omega_b_radps.x() = rate_degps * deg;
+    return washout_step(p, s, in);
+  };
+  double min_roll_first = 0.0, max_roll_pause = 0.0, max_hp_after_first = 0.0;
+  for (int n = 0; n < 120; ++n)
+    min_roll_first = std::min(min_roll_first, frame_at(-15).pose.roll_rad);
+  for (int n = 0; n < 240; ++n) {
+    const WashoutOutput o = frame_at(0.0);
+    max_roll_pause = std::max(max_roll_pause, o.pose.roll_rad);
+    max_hp_after_first = std::max(max_hp_after_first, o.omega_hp_radps.x());
+  }
+  double max_roll_second = 0.0;
+  for (int n = 0; n < 120; ++n)
+    max_roll_second = std::max(max_roll_second, frame_at(15).pose.roll_rad);
+  CHECK(min_roll_first < -3.0 * deg);       // rolled left with the left roll
+  CHECK(max_hp_after_first > 10.0 * deg);   // the spike when the rotation stops
+  CHECK(max_roll_pause > 3.0 * deg);        // then rolled right: "the rotation has ended"
+  CHECK(max_roll_second > max_roll_pause);  // and right again with the right roll
+  // HP2 with zeta = 1 and wn = 1: a 15 deg/s step peaks at 15/e deg.
+  CHECK(-min_roll_first == doctest::Approx(15.0 * deg / std::numbers::e).epsilon(0.01));
+}
