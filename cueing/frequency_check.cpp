@@ -63,8 +63,15 @@ AxisResponse cue_frequency_response(const WashoutParams& p, CueAxis axis, double
                                     const std::vector<double>& frequencies) {
   AxisResponse r;
   r.axis = axis;
-  for (double w : frequencies) r.points.push_back(measure(p, axis, amplitude, w));
-  r.at_1_radps = measure(p, axis, amplitude, 1.0);
+  bool has_1_radps = false;
+  for (double w : frequencies) {
+    r.points.push_back(measure(p, axis, amplitude, w));
+    if (std::abs(w - 1.0) < 1e-12) {
+      r.at_1_radps = r.points.back();
+      has_1_radps = true;
+    }
+  }
+  if (!has_1_radps) r.at_1_radps = measure(p, axis, amplitude, 1.0);
   return r;
 }
 

@@ -3,5 +3,5 @@ aw_add_test_suite(cueing
           test_filter_design.cpp test_classical_washout.cpp
           test_washout_params.cpp test_washout_files.cpp
           test_vestibular.cpp test_cue_scoring.cpp
-          test_frequency_check.cpp
+          test_frequency_check.cpp test_cab_cue.cpp
   DEPS aeroworks::cueing)
