@@ -95,6 +95,31 @@ TEST_CASE("bilinear low-pass filters match their analogue response below fs/10")
   }
 }
 
+TEST_CASE("Butterworth filters match the analogue product over their poles below fs/10") {
+  // H_LP(s) = prod wc / (s - p_k), H_HP(s) = prod s / (s - p_k), with the poles
+  // p_k = wc exp(j pi (2k + n + 1) / (2n)), k = 0..n-1, on the left half of the circle.
+  for (int n = 1; n <= 5; ++n) {
+    for (double fs : {40.0, 100.0}) {
+      const double wc = 2.0;
+      const auto analog = [n, wc](cplx s, bool high) {
+        cplx h = 1.0;
+        for (int k = 0; k < n; ++k) {
+          const cplx pole = std::polar(wc, pi * (2.0 * k + n + 1.0) / (2.0 * n));
+          h *= (high ? s : cplx(wc)) / (s - pole);
+        }
+        return h;
+      };
+      CAPTURE(n);
+      check_matches(
+          butterworth(FilterBand::low_pass, n, wc, fs), [&](cplx s) { return analog(s, false); },
+          fs, true);
+      check_matches(
+          butterworth(FilterBand::high_pass, n, wc, fs), [&](cplx s) { return analog(s, true); },
+          fs, false);
+    }
+  }
+}
+
 TEST_CASE("pre-warping makes the digital response exact at the natural frequency") {
   // HP2 at s = j wn: (j wn)^2 / (-wn^2 + 2 j zeta wn^2 + wn^2) = j / (2 zeta): gain 1/(2 zeta).
   const double wn = 4.0, zeta = 0.7, fs = 40.0;
