@@ -1,0 +1,127 @@
+// aw_dds_peer: a second process for the DDS tests. Publishes the known samples of
+// sample_values.hpp on the chosen topics at a fixed rate, prints "ready" once its writers
+// exist, and exits after --duration-s (or runs until killed with --duration-s 0).
+//   --bad nan|stick|stale  publish ControlInput / MotionInput samples that must be rejected
+//   --secure-dir D --identity N  join a secured domain with identity N from directory D
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "comms/dds/endpoint.hpp"
+#include "tests/comms/dds/sample_values.hpp"
+
+namespace dds = aw::comms::dds;
+namespace t = aw::comms::dds::testing;
+
+namespace {
+
+struct Options {
+  int domain = 0;
+  std::string partition = "aeroworks";
+  std::string config;
+  std::string topics = "all";
+  double rate_hz = 50.0;
+  double duration_s = 5.0;
+  std::string bad = "none";
+  int strength = 0;
+  std::string secure_dir;
+  std::string identity;
+};
+
+bool wants(const Options& o, const char* topic) {
+  return o.topics == "all" || o.topics.find(topic) != std::string::npos;
+}
+
+void spoil(AeroWorks_ControlInput& c, const std::string& bad) {
+  if (bad == "nan") c.roll_stick = std::numeric_limits<double>::quiet_NaN();
+  if (bad == "stick") c.pitch_stick = 1.5;
+  if (bad == "stale") c.stamp_ns -= 2'000'000'000;
+}
+void spoil(AeroWorks_MotionInput& m, const std::string& bad) {
+  if (bad == "nan") m.f_head_body_mps2[1] = std::numeric_limits<double>::quiet_NaN();
+  if (bad == "stick") m.omega_head_body_radps[2] = 50.0;
+  if (bad == "stale") m.stamp_ns -= 2'000'000'000;
+}
+
+int run(const Options& o) {
+  dds::DdsConfig config;
+  config.domain_id = static_cast<dds_domainid_t>(o.domain);
+  config.partition = o.partition;
+  if (!o.config.empty()) config.cyclone_config = o.config;
+  if (!o.secure_dir.empty()) config.security = dds::security_files_in(o.secure_dir, o.identity);
+  const dds::Participant participant(config);
+
+  std::optional<dds::Writer<AeroWorks_AircraftState>> aircraft;
+  std::optional<dds::Writer<AeroWorks_MotionCue>> cue;
+  std::optional<dds::Writer<AeroWorks_PlatformState>> platform;
+  std::optional<dds::Writer<AeroWorks_SimStatus>> status;
+  std::optional<dds::Writer<AeroWorks_ControlInput>> control;
+  std::optional<dds::Writer<AeroWorks_MotionInput>> motion;
+  if (wants(o, "aircraft")) aircraft.emplace(participant);
+  if (wants(o, "cue")) cue.emplace(participant);
+  if (wants(o, "platform")) platform.emplace(participant);
+  if (wants(o, "status")) status.emplace(participant);
+  if (wants(o, "control")) control.emplace(participant, o.strength);
+  if (wants(o, "motion")) motion.emplace(participant, o.strength);
+  std::puts("ready");
+  std::fflush(stdout);
+
+  using clock = std::chrono::steady_clock;
+  const auto period =
+      std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / o.rate_hz));
+  const auto start = clock::now();
+  auto next = start;
+  for (long k = 0;
+       o.duration_s <= 0 || clock::now() - start < std::chrono::duration<double>(o.duration_s);
+       ++k) {
+    const double kd = static_cast<double>(k);
+    if (aircraft) aircraft->write(t::aircraft_state(kd));
+    if (cue) cue->write(t::motion_cue(kd));
+    if (platform) platform->write(t::platform_state(kd));
+    if (status) status->write(t::sim_status(kd));
+    if (control) {
+      auto c = t::control_input(dds_time());
+      spoil(c, o.bad);
+      control->write(c);
+    }
+    if (motion) {
+      auto m = t::motion_input(dds_time());
+      spoil(m, o.bad);
+      motion->write(m);
+    }
+    next += period;
+    std::this_thread::sleep_until(next);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Publishes known samples of the AeroWorks DDS topics (a test peer)"};
+  Options o;
+  app.add_option("--domain", o.domain);
+  app.add_option("--partition", o.partition);
+  app.add_option("--config", o.config, "Cyclone configuration (default: as aeroworks)");
+  app.add_option("--topics", o.topics,
+                 "all, or any of aircraft,cue,platform,status,control,motion");
+  app.add_option("--rate-hz", o.rate_hz)->check(CLI::Range(0.1, 10000.0));
+  app.add_option("--duration-s", o.duration_s, "0: until killed");
+  app.add_option("--bad", o.bad)->check(CLI::IsMember({"none", "nan", "stick", "stale"}));
+  app.add_option("--strength", o.strength, "ownership strength of the input writers");
+  app.add_option("--secure-dir", o.secure_dir);
+  app.add_option("--identity", o.identity);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aw_dds_peer: %s\n", e.what());
+    return 2;
+  }
+}
