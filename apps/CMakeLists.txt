@@ -5,3 +5,7 @@ target_link_libraries(aeroworks PRIVATE
   CLI11::CLI11 fmt::fmt)
 target_include_directories(aeroworks PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/generated")
 aw_target_warnings(aeroworks)
+
+# aeroworks monitor: the DDS reference display.
+target_sources(aeroworks PRIVATE monitor_command.cpp)
+target_link_libraries(aeroworks PRIVATE aeroworks::comms_dds)

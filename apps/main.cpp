@@ -4,6 +4,7 @@
 
 #include <exception>
 
+#include "apps/monitor_command.hpp"
 #include "aw/version.hpp"
 
 int main(int argc, char** argv) {
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", fmt::format("aeroworks {}", aw::version));
   app.require_subcommand(0, 1);
   int exit_code = 0;
+  aw::apps::add_monitor_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

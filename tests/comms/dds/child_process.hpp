@@ -6,12 +6,14 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cstdlib>
 
 #include <chrono>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace aw::comms::dds::testing {
@@ -22,7 +24,9 @@ inline std::string build_path(const std::string& relative) {
 
 class ChildProcess {
  public:
-  explicit ChildProcess(std::vector<std::string> argv) {
+  // env: variables set in the child only, e.g. {"CYCLONEDDS_URI", "file://..."}.
+  explicit ChildProcess(std::vector<std::string> argv,
+                        const std::vector<std::pair<std::string, std::string>>& env = {}) {
     int fds[2];
     if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
     pid_ = fork();
@@ -31,6 +35,7 @@ class ChildProcess {
       dup2(fds[1], STDOUT_FILENO);
       close(fds[0]);
       close(fds[1]);
+      for (const auto& [name, value] : env) setenv(name.c_str(), value.c_str(), 1);
       std::vector<char*> args;
       for (std::string& a : argv) args.push_back(a.data());
       args.push_back(nullptr);

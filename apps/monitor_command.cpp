@@ -1,0 +1,224 @@
+#include "apps/monitor_command.hpp"
+
+#include <fmt/core.h>
+#include <fmt/os.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "comms/dds/endpoint.hpp"
+#include "comms/dds/fields.hpp"
+
+namespace aw::apps {
+namespace {
+
+namespace dds = aw::comms::dds;
+using Clock = std::chrono::steady_clock;
+
+constexpr int exit_nothing_heard = 3;
+
+struct MonitorOptions {
+  int domain = 0;
+  std::string partition = "aeroworks";
+  std::string record_csv;
+  long count = 0;         // lines to print; 0: no limit
+  double duration_s = 0;  // 0: no limit
+  double line_rate_hz = 4;
+};
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) {
+  interrupted = true;
+}
+
+double deg(double rad) {
+  return rad * 180.0 / std::numbers::pi;
+}
+
+// One CSV row per number: receive_time_s, source_unix_time_s, topic, field, value.
+class Recorder {
+ public:
+  explicit Recorder(const std::string& path) : file_(fmt::output_file(path)) {
+    file_.print("receive_time_s,source_unix_time_s,topic,field,value\n");
+  }
+  template <class T>
+  void record(std::string_view topic, const dds::Received<T>& r, double receive_time_s) {
+    const double source_s = static_cast<double>(r.source_ns) * 1e-9;
+    dds::for_each_field(r.value, [&](const std::string& field, double value) {
+      file_.print("{:.6f},{:.6f},{},{},{}\n", receive_time_s, source_s, topic, field, value);
+    });
+  }
+
+ private:
+  fmt::ostream file_;
+};
+
+// The newest sample of one topic, and how many arrived.
+template <class T>
+struct Latest {
+  std::optional<T> value;
+  long received = 0;
+};
+
+std::string line(const Latest<AeroWorks_AircraftState>& a, const Latest<AeroWorks_PlatformState>& p,
+                 const Latest<AeroWorks_SimStatus>& s, bool simulator_alive) {
+  std::string out;
+  if (a.value) {
+    const auto& v = *a.value;
+    out += fmt::format(
+        "t {:8.2f} s  alt {:7.1f} m  TAS {:5.1f} m/s  roll {:6.1f} pitch {:5.1f} "
+        "hdg {:5.1f} deg",
+        v.time_s, v.altitude_m, v.airspeed_mps, deg(v.euler_rad[0]), deg(v.euler_rad[1]),
+        deg(v.euler_rad[2]));
+  } else {
+    out += "aircraft: --";
+  }
+  if (p.value) {
+    const auto& v = *p.value;
+    out +=
+        fmt::format(" | pose {:6.3f} {:6.3f} {:6.3f} m {:5.1f} {:5.1f} {:5.1f} deg",
+                    v.position_w_m[0], v.position_w_m[1], v.position_w_m[2],
+                    deg(v.attitude_w_rad[0]), deg(v.attitude_w_rad[1]), deg(v.attitude_w_rad[2]));
+  } else {
+    out += " | platform: --";
+  }
+  const bool com = (s.value && s.value->com_connected) || (p.value && p.value->com_connected);
+  const bool out_of_range =
+      (s.value && s.value->out_of_range) || (p.value && p.value->out_of_range);
+  out += com ? " | COM" : " | ---";
+  if (out_of_range) out += " OUT OF RANGE";
+  if (s.value) {
+    switch (s.value->mode) {
+      case AeroWorks_SIM_RUNNING: break;
+      case AeroWorks_SIM_PAUSED: out += " PAUSE"; break;
+      case AeroWorks_SIM_PARKED: out += " PARKED"; break;
+      case AeroWorks_SIM_FAULT: out += fmt::format(" FAULT: {}", s.value->fault_text); break;
+    }
+  }
+  if (!simulator_alive) out += " | NO SIMULATOR";
+  return out;
+}
+
+int run_monitor(const MonitorOptions& o) {
+  dds::DdsConfig config;
+  config.domain_id = static_cast<dds_domainid_t>(o.domain);
+  config.partition = o.partition;
+  const dds::Participant participant(config);
+  const dds::Reader<AeroWorks_AircraftState> aircraft(participant);
+  const dds::Reader<AeroWorks_MotionCue> cue(participant);
+  const dds::Reader<AeroWorks_PlatformState> platform(participant);
+  const dds::Reader<AeroWorks_SimStatus> status(participant);
+  // Inputs are only recorded; the monitor never acts on them.
+  std::optional<dds::Reader<AeroWorks_ControlInput>> control;
+  std::optional<dds::Reader<AeroWorks_MotionInput>> motion;
+  std::unique_ptr<Recorder> recorder;
+  if (!o.record_csv.empty()) {
+    recorder = std::make_unique<Recorder>(o.record_csv);
+    control.emplace(participant);
+    motion.emplace(participant);
+  }
+  fmt::print(stderr, "aeroworks monitor: domain {}, partition '{}', {}\n", o.domain, o.partition,
+             config.cyclone_config);
+
+  interrupted = false;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+
+  Latest<AeroWorks_AircraftState> a;
+  Latest<AeroWorks_MotionCue> m;
+  Latest<AeroWorks_PlatformState> p;
+  Latest<AeroWorks_SimStatus> s;
+  long inputs = 0;
+  const auto start = Clock::now();
+  const auto line_period = std::chrono::duration<double>(1.0 / o.line_rate_hz);
+  auto next_line = start + std::chrono::duration_cast<Clock::duration>(line_period);
+  long lines = 0;
+
+  auto drain = [&](const auto& reader, auto& latest, std::string_view topic) {
+    const double now_s = std::chrono::duration<double>(Clock::now() - start).count();
+    for (const auto& r : reader.take()) {
+      if (!r.valid_data) continue;
+      latest.value = r.value;
+      ++latest.received;
+      if (recorder) recorder->record(topic, r, now_s);
+    }
+  };
+
+  while (!interrupted) {
+    const auto now = Clock::now();
+    if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s)) break;
+    // Sleep on the aircraft stream, the fastest one, but never past the next line.
+    (void)aircraft.wait(std::min<Clock::duration>(next_line - now, std::chrono::milliseconds(50)));
+    drain(aircraft, a, "AircraftState");
+    drain(cue, m, "MotionCue");
+    drain(platform, p, "PlatformState");
+    drain(status, s, "SimStatus");
+    if (control) {
+      Latest<AeroWorks_ControlInput> c;
+      drain(*control, c, "ControlInput");
+      inputs += c.received;
+    }
+    if (motion) {
+      Latest<AeroWorks_MotionInput> mi;
+      drain(*motion, mi, "MotionInput");
+      inputs += mi.received;
+    }
+    if (Clock::now() >= next_line) {
+      next_line += std::chrono::duration_cast<Clock::duration>(line_period);
+      const bool heard = a.received + m.received + p.received + s.received > 0;
+      if (heard) {
+        const bool alive =
+            aircraft.liveliness().alive_writers + status.liveliness().alive_writers > 0;
+        fmt::print("{}\n", line(a, p, s, alive));
+        std::fflush(stdout);
+        if (o.count > 0 && ++lines >= o.count) break;
+      }
+    }
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  const long total = a.received + m.received + p.received + s.received + inputs;
+  fmt::print(stderr,
+             "aeroworks monitor: received AircraftState {}, MotionCue {}, PlatformState {}, "
+             "SimStatus {}, inputs {}\n",
+             a.received, m.received, p.received, s.received, inputs);
+  if (total == 0) {
+    fmt::print(stderr, "aeroworks monitor: nothing heard on domain {}, partition '{}'\n", o.domain,
+               o.partition);
+    return exit_nothing_heard;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_monitor_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<MonitorOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "monitor",
+      "Subscribe to the simulator's DDS topics and print a live status line (the reference "
+      "cockpit display). Network: data/dds/loopback.xml unless CYCLONEDDS_URI is set.");
+  cmd->add_option("--domain", options->domain, "DDS domain id")->check(CLI::Range(0, 230));
+  cmd->add_option("--partition", options->partition, "DDS partition");
+  cmd->add_option("--record", options->record_csv,
+                  "record every sample of every topic to this CSV file "
+                  "(columns receive_time_s,source_unix_time_s,topic,field,value)");
+  cmd->add_option("--count", options->count, "stop after this many lines")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", options->duration_s, "stop after this many seconds")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rate", options->line_rate_hz, "lines per second")
+      ->check(CLI::Range(0.1, 100.0));
+  cmd->callback([options, &exit_code] { exit_code = run_monitor(*options); });
+}
+
+}  // namespace aw::apps
