@@ -1,0 +1,95 @@
+// Two hosts of a simulator LAN, made by this test: network namespaces A and B joined by a
+// veth pair with addresses 10.231.0.1/24 and 10.231.0.2/24 that exist only inside them.
+// The publisher runs in B and `aeroworks monitor` in A, both with data/dds/lan.xml, and
+// must find each other by its SPDP multicast discovery. Nothing touches the host's own
+// interfaces; the namespaces (and with them the veth pair) are deleted afterwards.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "tests/comms/dds/dds_test_support.hpp"
+
+namespace dds = aw::comms::dds;
+namespace t = aw::comms::dds::testing;
+using namespace std::chrono_literals;
+
+namespace {
+
+bool sh(const std::string& command) {
+  return std::system((command + " 2>/dev/null").c_str()) == 0;
+}
+
+// Namespaces A and B with the veth pair; deleted on destruction.
+class TwoHosts {
+ public:
+  TwoHosts()
+      : a_("aw-lan-a-" + std::to_string(getpid())), b_("aw-lan-b-" + std::to_string(getpid())) {
+    ok_ = sh("ip netns add " + a_) && sh("ip netns add " + b_);
+    ok_ = ok_ && sh("ip -n " + a_ + " link add veth-a type veth peer name veth-b netns " + b_) &&
+          sh("ip -n " + a_ + " addr add 10.231.0.1/24 dev veth-a") &&
+          sh("ip -n " + b_ + " addr add 10.231.0.2/24 dev veth-b") &&
+          sh("ip -n " + a_ + " link set veth-a up") && sh("ip -n " + b_ + " link set veth-b up") &&
+          sh("ip -n " + a_ + " link set lo up") && sh("ip -n " + b_ + " link set lo up");
+  }
+  TwoHosts(const TwoHosts&) = delete;
+  TwoHosts& operator=(const TwoHosts&) = delete;
+  ~TwoHosts() {
+    (void)sh("ip netns del " + a_);
+    (void)sh("ip netns del " + b_);
+  }
+  bool ok() const { return ok_; }
+  const std::string& a() const { return a_; }
+  const std::string& b() const { return b_; }
+
+ private:
+  std::string a_, b_;
+  bool ok_ = false;
+};
+
+// `ip netns exec NS env CYCLONEDDS_URI=lan.xml AW_DDS_INTERFACE=IF command...`
+std::vector<std::string> in_namespace(const std::string& ns, const std::string& interface,
+                                      std::vector<std::string> command) {
+  std::vector<std::string> argv = {
+      "/usr/bin/env",
+      "ip",
+      "netns",
+      "exec",
+      ns,
+      "env",
+      "CYCLONEDDS_URI=file://" + std::string(AW_SOURCE_DIR) + "/data/dds/lan.xml",
+      "AW_DDS_INTERFACE=" + interface};
+  argv.insert(argv.end(), command.begin(), command.end());
+  return argv;
+}
+
+}  // namespace
+
+TEST_CASE("monitor and publisher on two namespaced hosts find each other with lan.xml") {
+  const TwoHosts hosts;
+  if (!hosts.ok()) {
+    MESSAGE(
+        "SKIPPED: cannot create network namespaces and a veth pair here (needs root or "
+        "CAP_NET_ADMIN, and iproute2)");
+    return;
+  }
+  const dds::DdsConfig config = t::loopback_test_config("lan");  // domain and partition only
+  const std::string domain = std::to_string(config.domain_id);
+
+  t::ChildProcess peer(
+      in_namespace(hosts.b(), "veth-b",
+                   {t::build_path("tests/comms/dds/aw_dds_peer"), "--domain", domain, "--partition",
+                    config.partition, "--rate-hz", "40", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+
+  t::ChildProcess monitor(
+      in_namespace(hosts.a(), "veth-a",
+                   {t::build_path("apps/aeroworks"), "monitor", "--domain", domain, "--partition",
+                    config.partition, "--count", "3", "--duration", "15"}));
+  const auto code = monitor.wait_exit(20s);
+  INFO("monitor output: " << monitor.output());
+  CHECK(code == 0);
+  CHECK(monitor.output().find("COM OUT OF RANGE PAUSE") != std::string::npos);
+}
