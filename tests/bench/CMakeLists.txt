@@ -9,3 +9,4 @@ function(aw_add_benchmark name)
 endfunction()
 
 aw_add_benchmark(bench_maestro SOURCES bench_maestro.cpp DEPS aeroworks::comms)
+aw_add_benchmark(bench_dds SOURCES bench_dds.cpp DEPS aeroworks::comms_dds)
