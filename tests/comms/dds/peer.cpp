@@ -3,6 +3,9 @@
 // exist, and exits after --duration-s (or runs until killed with --duration-s 0).
 //   --bad nan|stick|stale  publish ControlInput / MotionInput samples that must be rejected
 //   --secure-dir D --identity N  join a secured domain with identity N from directory D
+//   --throttle X           the throttle of its ControlInput samples (tells writers apart)
+//   --echo                 instead: republish every sample heard in the partition P on
+//                          the partition P/echo, unchanged
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -32,6 +35,8 @@ struct Options {
   int strength = 0;
   std::string secure_dir;
   std::string identity;
+  double throttle = -1;  // < 0: the value of sample_values.hpp
+  bool echo = false;
 };
 
 bool wants(const Options& o, const char* topic) {
@@ -49,13 +54,59 @@ void spoil(AeroWorks_MotionInput& m, const std::string& bad) {
   if (bad == "stale") m.stamp_ns -= 2'000'000'000;
 }
 
-int run(const Options& o) {
+dds::DdsConfig make_config(const Options& o) {
   dds::DdsConfig config;
   config.domain_id = static_cast<dds_domainid_t>(o.domain);
   config.partition = o.partition;
   if (!o.config.empty()) config.cyclone_config = o.config;
   if (!o.secure_dir.empty()) config.security = dds::security_files_in(o.secure_dir, o.identity);
-  const dds::Participant participant(config);
+  return config;
+}
+
+// Forwards what one reader takes to one writer.
+template <class T>
+struct Relay {
+  Relay(const dds::Participant& in, const dds::Participant& out) : reader(in), writer(out) {}
+  void forward() const {
+    for (const auto& r : reader.take()) {
+      if (r.valid_data) writer.write(r.value);
+    }
+  }
+  dds::Reader<T> reader;
+  dds::Writer<T> writer;
+};
+
+int echo(const Options& o) {
+  const dds::DdsConfig in_config = make_config(o);
+  dds::DdsConfig out_config = in_config;
+  out_config.partition += "/echo";
+  const dds::Participant in(in_config);
+  const dds::Participant out(out_config);
+  const Relay<AeroWorks_AircraftState> aircraft(in, out);
+  const Relay<AeroWorks_MotionCue> cue(in, out);
+  const Relay<AeroWorks_PlatformState> platform(in, out);
+  const Relay<AeroWorks_SimStatus> status(in, out);
+  const Relay<AeroWorks_ControlInput> control(in, out);
+  const Relay<AeroWorks_MotionInput> motion(in, out);
+  std::puts("ready");
+  std::fflush(stdout);
+  const auto start = std::chrono::steady_clock::now();
+  while (o.duration_s <= 0 ||
+         std::chrono::steady_clock::now() - start < std::chrono::duration<double>(o.duration_s)) {
+    aircraft.forward();
+    cue.forward();
+    platform.forward();
+    status.forward();
+    control.forward();
+    motion.forward();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return 0;
+}
+
+int run(const Options& o) {
+  if (o.echo) return echo(o);
+  const dds::Participant participant(make_config(o));
 
   std::optional<dds::Writer<AeroWorks_AircraftState>> aircraft;
   std::optional<dds::Writer<AeroWorks_MotionCue>> cue;
@@ -87,6 +138,7 @@ int run(const Options& o) {
     if (status) status->write(t::sim_status(kd));
     if (control) {
       auto c = t::control_input(dds_time());
+      if (o.throttle >= 0) c.throttle = o.throttle;
       spoil(c, o.bad);
       control->write(c);
     }
@@ -117,6 +169,8 @@ int main(int argc, char** argv) {
   app.add_option("--strength", o.strength, "ownership strength of the input writers");
   app.add_option("--secure-dir", o.secure_dir);
   app.add_option("--identity", o.identity);
+  app.add_option("--throttle", o.throttle);
+  app.add_flag("--echo", o.echo);
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);

@@ -107,6 +107,109 @@ TEST_CASE("every topic published by another process arrives intact on loopback")
   CHECK(mi->pause == me.pause);
 }
 
+TEST_CASE("every topic sent to another process comes back unchanged") {
+  const dds::DdsConfig config = t::loopback_test_config("echo");
+  dds::DdsConfig echo_config = config;
+  echo_config.partition += "/echo";
+  t::ChildProcess peer(t::peer_command(config, {"--echo", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+
+  const dds::Participant out(config);
+  const dds::Writer<AeroWorks_AircraftState> aircraft_out(out);
+  const dds::Writer<AeroWorks_MotionCue> cue_out(out);
+  const dds::Writer<AeroWorks_PlatformState> platform_out(out);
+  const dds::Writer<AeroWorks_SimStatus> status_out(out);
+  const dds::Writer<AeroWorks_ControlInput> control_out(out);
+  const dds::Writer<AeroWorks_MotionInput> motion_out(out);
+  const dds::Participant back(echo_config);
+  const dds::Reader<AeroWorks_AircraftState> aircraft(back);
+  const dds::Reader<AeroWorks_MotionCue> cue(back);
+  const dds::Reader<AeroWorks_PlatformState> platform(back);
+  const dds::Reader<AeroWorks_SimStatus> status(back);
+  const dds::Reader<AeroWorks_ControlInput> control(back);
+  const dds::Reader<AeroWorks_MotionInput> motion(back);
+
+  std::optional<AeroWorks_AircraftState> a;
+  std::optional<AeroWorks_MotionCue> m;
+  std::optional<AeroWorks_PlatformState> p;
+  std::optional<AeroWorks_SimStatus> s;
+  std::optional<AeroWorks_ControlInput> c;
+  std::optional<AeroWorks_MotionInput> mi;
+  // Until discovery completes, best-effort samples have nobody to go to: keep sending.
+  double k = 0;
+  const std::int64_t stamp = dds_time();
+  const auto took = t::time_until(
+      [&] {
+        aircraft_out.write(t::aircraft_state(k));
+        cue_out.write(t::motion_cue(k));
+        platform_out.write(t::platform_state(k));
+        status_out.write(t::sim_status(k));
+        control_out.write(t::control_input(stamp + static_cast<std::int64_t>(k)));
+        motion_out.write(t::motion_input(stamp + static_cast<std::int64_t>(k)));
+        k += 1;
+        std::this_thread::sleep_for(10ms);
+        if (!a) a = first_valid(aircraft);
+        if (!m) m = first_valid(cue);
+        if (!p) p = first_valid(platform);
+        if (!s) s = first_valid(status);
+        if (!c) c = first_valid(control);
+        if (!mi) mi = first_valid(motion);
+        return a && m && p && s && c && mi;
+      },
+      5s);
+  REQUIRE(took < 5s);
+  CHECK(same_bytes(*a, t::aircraft_state(a->time_s)));
+  CHECK(same_bytes(*m, t::motion_cue(m->time_s)));
+  const AeroWorks_PlatformState pe = t::platform_state(p->time_s);
+  CHECK(std::memcmp(p->leg_length_m, pe.leg_length_m, sizeof pe.leg_length_m) == 0);
+  CHECK(std::memcmp(p->maestro_target_qus, pe.maestro_target_qus, sizeof pe.maestro_target_qus) ==
+        0);
+  CHECK(s->frames == t::sim_status(s->time_s).frames);
+  CHECK(std::string(s->fault_text) == t::sim_status(s->time_s).fault_text);
+  CHECK(c->stamp_ns >= stamp);
+  CHECK(c->stamp_ns < stamp + static_cast<std::int64_t>(k));
+  CHECK(c->roll_stick == t::control_input(0).roll_stick);
+  CHECK(same_bytes(mi->f_head_body_mps2, t::motion_input(0).f_head_body_mps2));
+}
+
+TEST_CASE("of two live ControlInput writers only the stronger is heard; the weaker takes over") {
+  const dds::DdsConfig config = t::loopback_test_config("ownership");
+  const dds::Participant participant(config);
+  dds::InputReader<AeroWorks_ControlInput> control(participant);
+  const auto writer = [&](const char* strength, const char* throttle) {
+    return t::peer_command(config, {"--topics", "control", "--rate-hz", "50", "--duration-s", "0",
+                                    "--strength", strength, "--throttle", throttle});
+  };
+  t::ChildProcess weak(writer("1", "0.1"));
+  t::ChildProcess strong(writer("5", "0.5"));
+  REQUIRE(weak.wait_for_line("ready", 5s));
+  REQUIRE(strong.wait_for_line("ready", 5s));
+  REQUIRE(t::time_until([&] { return control.reader().liveliness().alive_writers == 2; }, 5s) < 5s);
+
+  // Once both are known, every sample passed on is the strong writer's.
+  std::this_thread::sleep_for(300ms);
+  (void)control.poll();
+  int strong_heard = 0, weak_heard = 0;
+  (void)t::time_until(
+      [&] {
+        if (const auto c = control.poll()) (c->throttle == 0.5 ? strong_heard : weak_heard)++;
+        return false;
+      },
+      1s);
+  CHECK(strong_heard > 10);
+  CHECK(weak_heard == 0);
+
+  strong.signal(SIGKILL);
+  const auto took = t::time_until(
+      [&] {
+        const auto c = control.poll();
+        return c && c->throttle == 0.1;
+      },
+      3s);
+  MESSAGE("the weaker writer was heard " << took.count() << " s after the stronger was killed");
+  CHECK(took.count() < 0.6);
+}
+
 TEST_CASE("a publisher killed with SIGKILL is reported not alive within its lease") {
   const dds::DdsConfig config = t::loopback_test_config("sigkill");
   const dds::Participant participant(config);
