@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -83,13 +84,13 @@ TEST_CASE("participants with different partitions do not hear each other") {
   CHECK(reader.matched_writers() == 0);
 }
 
-TEST_CASE("deleting the participant deletes its children; a handle outliving it is harmless") {
+TEST_CASE("deleting the participant deletes its children, and a handle outliving it is harmless") {
   dds_entity_t writer_handle = 0;
-  std::optional<dds::Writer<AeroWorks_MotionCue>> outlives;
+  std::unique_ptr<dds::Writer<AeroWorks_MotionCue>> outlives;
   {
     const dds::Participant participant(t::loopback_test_config("children"));
     const dds::Writer<AeroWorks_MotionCue> writer(participant);
-    outlives.emplace(participant);
+    outlives = std::make_unique<dds::Writer<AeroWorks_MotionCue>>(participant);
     writer_handle = outlives->get();
     CHECK(dds_get_parent(writer_handle) > 0);
   }

@@ -172,7 +172,8 @@ TEST_CASE("every topic sent to another process comes back unchanged") {
   CHECK(same_bytes(mi->f_head_body_mps2, t::motion_input(0).f_head_body_mps2));
 }
 
-TEST_CASE("of two live ControlInput writers only the stronger is heard; the weaker takes over") {
+TEST_CASE(
+    "of two live ControlInput writers only the stronger is heard, and the weaker takes over") {
   const dds::DdsConfig config = t::loopback_test_config("ownership");
   const dds::Participant participant(config);
   dds::InputReader<AeroWorks_ControlInput> control(participant);
