@@ -9,11 +9,12 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
-#include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "common/units.hpp"
 #include "comms/dds/endpoint.hpp"
 #include "comms/dds/fields.hpp"
 
@@ -29,18 +30,17 @@ struct MonitorOptions {
   int domain = 0;
   std::string partition = "aeroworks";
   std::string record_csv;
-  long count = 0;         // lines to print; 0: no limit
-  double duration_s = 0;  // 0: no limit
+  long count = 0;             // lines to print; 0: no limit
+  std::string duration_text;  // as typed, with an optional unit suffix
+  double duration_s = 0;      // 0: no limit
   double line_rate_hz = 4;
 };
+
+constexpr auto deg = aw::units::to_deg;
 
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) {
   interrupted = true;
-}
-
-double deg(double rad) {
-  return rad * 180.0 / std::numbers::pi;
 }
 
 // One CSV row per number: receive_time_s, source_unix_time_s, topic, field, value.
@@ -214,11 +214,18 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
                   "(columns receive_time_s,source_unix_time_s,topic,field,value)");
   cmd->add_option("--count", options->count, "stop after this many lines")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--duration", options->duration_s, "stop after this many seconds")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", options->duration_text,
+                  "stop after this long (seconds, or with a suffix: 500ms, 2min)");
   cmd->add_option("--rate", options->line_rate_hz, "lines per second")
       ->check(CLI::Range(0.1, 100.0));
-  cmd->callback([options, &exit_code] { exit_code = run_monitor(*options); });
+  cmd->callback([options, &exit_code] {
+    if (!options->duration_text.empty()) {
+      options->duration_s =
+          aw::units::parse_quantity(options->duration_text, aw::units::Dimension::time);
+      if (!(options->duration_s > 0)) throw std::invalid_argument("--duration must be positive");
+    }
+    exit_code = run_monitor(*options);
+  });
 }
 
 }  // namespace aw::apps

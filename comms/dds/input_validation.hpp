@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "aeroworks_topics.h"
+#include "common/units.hpp"
 
 namespace aw::comms::dds {
 
@@ -28,7 +29,7 @@ struct InputLimits {
   std::chrono::nanoseconds max_age = std::chrono::milliseconds(250);
   std::chrono::nanoseconds max_clock_ahead = std::chrono::milliseconds(50);
   double max_flaps_deg = 40.0;
-  double max_specific_force_mps2 = 10.0 * 9.80665;
+  double max_specific_force_mps2 = 10.0 * aw::units::g0;
   double max_angular_rate_radps = 6.0;
 };
 

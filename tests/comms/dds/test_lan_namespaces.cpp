@@ -49,9 +49,10 @@ class TwoHosts {
   bool ok_ = false;
 };
 
-// `ip netns exec NS env CYCLONEDDS_URI=lan.xml AW_DDS_INTERFACE=IF command...`
+// `ip netns exec NS env CYCLONEDDS_URI=data/dds/XML AW_DDS_INTERFACE=IF command...`
 std::vector<std::string> in_namespace(const std::string& ns, const std::string& interface,
-                                      std::vector<std::string> command) {
+                                      std::vector<std::string> command,
+                                      const std::string& xml = "lan.xml") {
   std::vector<std::string> argv = {
       "/usr/bin/env",
       "ip",
@@ -59,7 +60,7 @@ std::vector<std::string> in_namespace(const std::string& ns, const std::string& 
       "exec",
       ns,
       "env",
-      "CYCLONEDDS_URI=file://" + std::string(AW_SOURCE_DIR) + "/data/dds/lan.xml",
+      "CYCLONEDDS_URI=file://" + std::string(AW_SOURCE_DIR) + "/data/dds/" + xml,
       "AW_DDS_INTERFACE=" + interface};
   argv.insert(argv.end(), command.begin(), command.end());
   return argv;
@@ -92,4 +93,26 @@ TEST_CASE("monitor and publisher on two namespaced hosts find each other with la
   INFO("monitor output: " << monitor.output());
   CHECK(code == 0);
   CHECK(monitor.output().find("COM OUT OF RANGE PAUSE") != std::string::npos);
+}
+
+TEST_CASE("a publisher on loopback.xml is not heard from the other namespaced host") {
+  const TwoHosts hosts;
+  if (!hosts.ok()) {
+    MESSAGE("SKIPPED: cannot create network namespaces and a veth pair here");
+    return;
+  }
+  const dds::DdsConfig config = t::loopback_test_config("lan-loopback");
+  const std::string domain = std::to_string(config.domain_id);
+  // The same two hosts, but the publisher keeps to its loopback interface.
+  t::ChildProcess peer(
+      in_namespace(hosts.b(), "veth-b",
+                   {t::build_path("tests/comms/dds/aw_dds_peer"), "--domain", domain, "--partition",
+                    config.partition, "--rate-hz", "40", "--duration-s", "0"},
+                   "loopback.xml"));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  t::ChildProcess monitor(
+      in_namespace(hosts.a(), "veth-a",
+                   {t::build_path("apps/aeroworks"), "monitor", "--domain", domain, "--partition",
+                    config.partition, "--duration", "3"}));
+  CHECK(monitor.wait_exit(10s) == 3);
 }
