@@ -322,3 +322,22 @@ TEST_CASE("well-formed input samples from another process are passed on") {
   CHECK(control.counters().rejected_total() == 0);
   CHECK(c->throttle == 0.75);
 }
+
+TEST_CASE("an input writer slower than the 100 ms deadline is reported as missing it") {
+  const dds::DdsConfig config = t::loopback_test_config("deadline");
+  const dds::Participant participant(config);
+  dds::InputReader<AeroWorks_ControlInput> control(participant);
+  // 2 Hz: 500 ms between samples, so about four 100 ms deadline periods pass empty.
+  t::ChildProcess peer(
+      t::peer_command(config, {"--topics", "control", "--rate-hz", "2", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  REQUIRE(t::time_until([&] { return control.poll().has_value(); }, 5s) < 5s);
+  const std::uint32_t before = control.reader().deadlines_missed();
+  std::this_thread::sleep_for(1200ms);
+  (void)control.poll();
+  const std::uint32_t missed = control.reader().deadlines_missed() - before;
+  MESSAGE(missed << " deadlines missed in 1.2 s at 2 Hz");
+  CHECK(missed >= 4);
+  CHECK(missed <= 12);            // at most one per 100 ms period
+  CHECK(control.writer_alive());  // slow is not dead: its liveliness is automatic
+}
