@@ -34,6 +34,8 @@ struct MonitorOptions {
   std::string duration_text;  // as typed, with an optional unit suffix
   double duration_s = 0;      // 0: no limit
   double line_rate_hz = 4;
+  std::string secure_dir;  // set: join the secured domain with this identity
+  std::string identity = "observer";
 };
 
 constexpr auto deg = aw::units::to_deg;
@@ -111,6 +113,7 @@ int run_monitor(const MonitorOptions& o) {
   dds::DdsConfig config;
   config.domain_id = static_cast<dds_domainid_t>(o.domain);
   config.partition = o.partition;
+  if (!o.secure_dir.empty()) config.security = dds::security_files_in(o.secure_dir, o.identity);
   const dds::Participant participant(config);
   const dds::Reader<AeroWorks_AircraftState> aircraft(participant);
   const dds::Reader<AeroWorks_MotionCue> cue(participant);
@@ -218,6 +221,11 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
                   "stop after this long (seconds, or with a suffix: 500ms, 2min)");
   cmd->add_option("--rate", options->line_rate_hz, "lines per second")
       ->check(CLI::Range(0.1, 100.0));
+  cmd->add_option("--secure-dir", options->secure_dir,
+                  "join the secured domain with the certificates of scripts/make-dds-security "
+                  "in this directory");
+  cmd->add_option("--identity", options->identity, "identity in --secure-dir")
+      ->capture_default_str();
   cmd->callback([options, &exit_code] {
     if (!options->duration_text.empty()) {
       options->duration_s =

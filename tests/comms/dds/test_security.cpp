@@ -80,3 +80,40 @@ TEST_CASE("on the secured domain an unauthorised ControlInput writer is not hear
     CHECK(control.counters().rejected_total() == 0);
   }
 }
+
+TEST_CASE("aeroworks monitor as an observer hears the simulator on the secured domain") {
+  const TestPki pki;
+  REQUIRE(pki.ok());
+  const dds::DdsConfig config = t::loopback_test_config("secure-monitor");
+  auto argv = t::peer_command(
+      config, {"--topics", "aircraft,platform,status", "--rate-hz", "40", "--duration-s", "0",
+               "--secure-dir", pki.dir().string(), "--identity", "simulator"});
+  t::ChildProcess simulator(argv);
+  REQUIRE(simulator.wait_for_line("ready", 10s));
+
+  const std::vector<std::string> monitor = {t::build_path("apps/aeroworks"),
+                                            "monitor",
+                                            "--domain",
+                                            std::to_string(config.domain_id),
+                                            "--partition",
+                                            config.partition,
+                                            "--count",
+                                            "2",
+                                            "--duration",
+                                            "15"};
+  const std::vector<std::pair<std::string, std::string>> env = {
+      {"CYCLONEDDS_URI", dds::loopback_config()}};
+  SUBCASE("with the observer's certificate: heard") {
+    auto secured = monitor;
+    secured.insert(secured.end(), {"--secure-dir", pki.dir().string()});
+    t::ChildProcess observer(secured, env);
+    CHECK(observer.wait_exit(20s) == 0);
+    CHECK(observer.output().find("COM OUT OF RANGE PAUSE") != std::string::npos);
+  }
+  SUBCASE("without security: nothing heard") {
+    auto plain = monitor;
+    plain.back() = "3";  // --duration 3
+    t::ChildProcess outsider(plain, env);
+    CHECK(outsider.wait_exit(10s) == 3);
+  }
+}
