@@ -5,3 +5,6 @@ aw_add_test_suite(comms
     test_maestro_link.cpp
     test_serial_port.cpp
   DEPS aeroworks::comms)
+
+# DDS: its own executable (label comms_dds, selected by `ctest -L comms` too).
+add_subdirectory(dds)
