@@ -1,14 +1,11 @@
 // aeroworks: the simulator, its tools and its DDS peers behind one command.
 #include <fmt/core.h>
-#include <CLI/CLI.hpp>
 
+#include <CLI/CLI.hpp>
 #include <exception>
 
+#include "apps/commands.hpp"
 #include "aw/version.hpp"
-
-namespace aw::apps {
-void register_trim_command(CLI::App& app, int& exit_code);  // trim_command.cpp
-}  // namespace aw::apps
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -18,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   aw::apps::register_trim_command(app, exit_code);
+  aw::apps::register_monitor_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "aircraft/trim.hpp"
+#include "apps/commands.hpp"
 #include "apps/csv_log.hpp"
 #include "apps/plots.hpp"
 #include "common/units.hpp"
