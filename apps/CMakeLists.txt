@@ -1,5 +1,6 @@
 # The aeroworks executable: one source file per subcommand, registered in main.cpp.
 add_executable(aeroworks main.cpp)
+target_sources(aeroworks PRIVATE ik_command.cpp)
 target_link_libraries(aeroworks PRIVATE
   aeroworks::aircraft aeroworks::cueing aeroworks::platform aeroworks::comms
   CLI11::CLI11 fmt::fmt)

@@ -6,6 +6,10 @@
 
 #include "aw/version.hpp"
 
+namespace aw::apps {
+void register_ik_command(CLI::App& app, int& exit_code);  // ik_command.cpp
+}  // namespace aw::apps
+
 int main(int argc, char** argv) {
   CLI::App app{
       "AeroWorks: a 6DOF flight simulator that drives a Stewart motion platform through a "
@@ -13,6 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", fmt::format("aeroworks {}", aw::version));
   app.require_subcommand(0, 1);
   int exit_code = 0;
+  aw::apps::register_ik_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

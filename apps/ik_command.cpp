@@ -1,0 +1,314 @@
+// aeroworks ik: the thesis's inverse kinematics demonstration (3.3.1) as a tool.
+//   aeroworks ik --platform FILE --pose X Y Z ROLL PITCH YAW [--format table|json]
+//                [--draw FILE.svg]
+//   aeroworks ik --platform FILE --workspace [--format table|json] [--grid N]
+// The translation is from the neutral pose, the rotation about the upper platform centre;
+// numbers are metres and radians unless suffixed ("5deg", "2ft").
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/units.hpp"
+#include "platform/feasibility.hpp"
+#include "platform/geometry.hpp"
+#include "platform/head_frame.hpp"
+#include "platform/inverse_kinematics.hpp"
+#include "platform/servo_pulse.hpp"
+#include "platform/workspace.hpp"
+
+namespace aw::apps {
+namespace {
+
+namespace pf = aw::platform;
+
+struct IkOptions {
+  std::string platform_file;
+  std::vector<std::string> pose_text;
+  std::string format = "table";
+  std::string draw_file;
+  bool workspace = false;
+  int grid = 21;
+};
+
+std::string json_number(double v, int digits = 9) {
+  return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : "null";
+}
+
+std::string json_vector(const Eigen::Vector3d& v) {
+  return fmt::format("[{}, {}, {}]", json_number(v.x()), json_number(v.y()), json_number(v.z()));
+}
+
+std::string json_joints(const pf::Joints& joints) {
+  std::vector<std::string> items;
+  for (const Eigen::Vector3d& j : joints) items.push_back(json_vector(j));
+  return fmt::format("[{}]", fmt::join(items, ", "));
+}
+
+// The pose as the user wrote it: offsets from neutral.
+struct Offsets {
+  Eigen::Vector3d d_m;
+  double roll_rad, pitch_rad, yaw_rad;
+};
+
+Offsets offsets_of(const pf::Geometry& g, const pf::Pose& p) {
+  return {pf::displacement_from_neutral(g, p), p.roll_rad, p.pitch_rad, p.yaw_rad};
+}
+
+std::string json_offsets(const Offsets& o) {
+  return fmt::format(
+      "{{\"x_m\": {}, \"y_m\": {}, \"z_m\": {}, \"roll_deg\": {}, \"pitch_deg\": {}, "
+      "\"yaw_deg\": {}}}",
+      json_number(o.d_m.x()), json_number(o.d_m.y()), json_number(o.d_m.z()),
+      json_number(units::to_deg(o.roll_rad)), json_number(units::to_deg(o.pitch_rad)),
+      json_number(units::to_deg(o.yaw_rad)));
+}
+
+std::string text_offsets(const Offsets& o) {
+  return fmt::format(
+      "x {:+.4f} m  y {:+.4f} m  z {:+.4f} m  roll {:+.3f} deg  pitch {:+.3f} deg  "
+      "yaw {:+.3f} deg",
+      o.d_m.x(), o.d_m.y(), o.d_m.z(), units::to_deg(o.roll_rad), units::to_deg(o.pitch_rad),
+      units::to_deg(o.yaw_rad));
+}
+
+const char* yes_no(bool b) {
+  return b ? "yes" : "no";
+}
+
+// --- SVG: top view (x up the page, y to the right) and side view (x to the right, up) ---
+
+void draw_svg(const std::string& file, const pf::Geometry& g, const pf::Pose& pose,
+              const pf::InverseKinematics& ik) {
+  double extent = 0.0;
+  for (std::size_t i = 0; i < pf::kLegs; ++i) {
+    extent = std::max({extent, g.base_w_m[i].head<2>().norm(), ik.platform_w_m[i].norm()});
+  }
+  extent = std::max(extent, g.neutral_height_m) * 1.25;
+  const double size = 400.0, scale = size / (2.0 * extent);
+  std::string body;
+  // Panel origin (pixels) and a projection of W onto the page.
+  auto line = [&](double x1, double y1, double x2, double y2, const char* colour, double w) {
+    body += fmt::format(
+        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
+        "stroke-width=\"{}\"/>\n",
+        x1, y1, x2, y2, colour, w);
+  };
+  for (int view = 0; view < 2; ++view) {
+    const double ox = view == 0 ? size / 2 : 1.5 * size + 20;
+    const double oy = view == 0 ? size / 2 : size * 0.9;
+    auto page = [&](const Eigen::Vector3d& w) -> std::pair<double, double> {
+      if (view == 0) return {ox + scale * w.y(), oy - scale * w.x()};
+      return {ox + scale * w.x(), oy + scale * w.z()};
+    };
+    auto segment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const char* colour,
+                       double w) {
+      const auto [x1, y1] = page(a);
+      const auto [x2, y2] = page(b);
+      line(x1, y1, x2, y2, colour, w);
+    };
+    body += fmt::format(
+        "<text x=\"{}\" y=\"20\" font-family=\"sans-serif\" font-size=\"14\">{}</text>\n",
+        ox - size / 2 + 10, view == 0 ? "top view (x up, y right)" : "side view (x right, z up)");
+    for (std::size_t i = 0; i < pf::kLegs; ++i) {
+      const std::size_t k = (i + 1) % pf::kLegs;
+      segment(g.base_w_m[i], g.base_w_m[k], "#555555", 2);
+      segment(ik.platform_w_m[i], ik.platform_w_m[k], "#1f5fbf", 2);
+      if (g.type == pf::ActuatorType::rotary_servo) {
+        segment(g.base_w_m[i], ik.rod_base_w_m[i], "#d08000", 3);
+        segment(ik.rod_base_w_m[i], ik.platform_w_m[i], "#c03030", 1.5);
+      } else {
+        segment(g.base_w_m[i], ik.platform_w_m[i], "#c03030", 3);
+      }
+    }
+    const auto [hx, hy] = page(pf::head_position_w_m(g, pose));
+    body += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"#208020\"/>\n", hx, hy);
+  }
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write " + file);
+  out << fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
+      "viewBox=\"0 0 {0} {1}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n{2}"
+      "</svg>\n",
+      2 * size + 20, size, body);
+  if (!out) throw std::runtime_error("cannot write " + file);
+}
+
+// --- the pose report ---
+
+int run_pose(const IkOptions& o, const pf::Geometry& g) {
+  if (o.pose_text.size() != 6) throw CLI::ValidationError("--pose", "needs six numbers");
+  std::array<double, 6> v{};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const auto dim = k < 3 ? units::Dimension::length : units::Dimension::angle;
+    try {
+      v[k] = units::parse_quantity(o.pose_text[k], dim);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--pose", e.what());
+    }
+  }
+  const pf::Pose pose = pf::offset_pose(g, v);
+  const pf::Feasibility f = pf::assess(g, pose);
+  const pf::PullBack limited = pf::pull_back(g, pf::neutral_pose(g), pose);
+  const pf::InverseKinematics limited_ik = pf::inverse_kinematics(g, limited.pose);
+  const bool rotary = g.type == pf::ActuatorType::rotary_servo;
+  std::vector<int> targets;
+  if (rotary) {
+    for (std::uint16_t t : pf::maestro_targets(g, limited_ik.servo_angles_rad))
+      targets.push_back(t);
+  }
+  // Without a conditioned solution det J and kappa are not defined.
+  const double det = f.reachable ? f.conditioning.determinant : std::nan("");
+  const double kappa = f.reachable ? f.conditioning.condition_number : std::nan("");
+
+  if (!o.draw_file.empty()) draw_svg(o.draw_file, g, limited.pose, limited_ik);
+
+  if (o.format == "json") {
+    std::vector<std::string> legs, servos;
+    for (double l : f.ik.leg_lengths_m) legs.push_back(json_number(l));
+    if (rotary) {
+      for (double a : f.ik.servo_angles_rad) servos.push_back(json_number(units::to_deg(a)));
+    }
+    fmt::print(
+        "{{\n  \"platform\": \"{}\",\n  \"actuator_type\": \"{}\",\n"
+        "  \"neutral_height_m\": {},\n  \"pose\": {},\n  \"leg_lengths_m\": [{}],\n"
+        "  \"servo_angles_deg\": [{}],\n  \"maestro_targets\": [{}],\n"
+        "  \"jacobian_det\": {},\n  \"condition_number\": {},\n  \"feasible\": {},\n"
+        "  \"within_limits\": {},\n  \"reachable\": {},\n  \"well_conditioned\": {},\n"
+        "  \"limited\": {},\n  \"limited_pose\": {},\n  \"base_joints_m\": {},\n"
+        "  \"platform_joints_m\": {}\n}}\n",
+        g.name, rotary ? "rotary_servo" : "linear", json_number(g.neutral_height_m),
+        json_offsets(offsets_of(g, pose)), fmt::join(legs, ", "), fmt::join(servos, ", "),
+        fmt::join(targets, ", "), json_number(det), json_number(kappa), f.feasible(),
+        f.within_limits, f.reachable, f.well_conditioned, limited.limited,
+        json_offsets(offsets_of(g, limited.pose)), json_joints(g.base_w_m),
+        f.finite ? json_joints(f.ik.platform_w_m) : "null");
+    return 0;
+  }
+
+  fmt::print("platform: {} ({})\n", g.name, o.platform_file);
+  fmt::print("neutral height: {:.4f} m\n", g.neutral_height_m);
+  fmt::print("requested pose from neutral: {}\n", text_offsets(offsets_of(g, pose)));
+  fmt::print("feasible: {} (within limits: {}, reachable: {}, well conditioned: {})\n",
+             yes_no(f.feasible()), yes_no(f.within_limits), yes_no(f.reachable),
+             yes_no(f.well_conditioned));
+  fmt::print("det J: {:.6g} m^3   condition number: {:.4g} (limit {:.4g})\n", det, kappa,
+             g.max_condition_number);
+  fmt::print("\n{:>3} {:>10} {:>10}", "leg", "length_m", rotary ? "servo_deg" : "");
+  if (rotary) fmt::print(" {:>7} {:>8} {:>8}", "channel", "pulse_us", "target");
+  fmt::print("\n");
+  for (std::size_t i = 0; i < pf::kLegs; ++i) {
+    fmt::print("{:>3} {:>10.5f}", i, f.ik.leg_lengths_m[i]);
+    if (rotary) {
+      const pf::ServoChannel& c = g.servos.channels[i];
+      fmt::print(" {:>10.3f} {:>7} {:>8.1f} {:>8}", units::to_deg(f.ik.servo_angles_rad[i]),
+                 c.channel, targets[i] / 4.0, targets[i]);
+    }
+    fmt::print("\n");
+  }
+  fmt::print("\ncommanded pose{}: {}\n", limited.limited ? " (pulled back: OUT OF RANGE)" : "",
+             text_offsets(offsets_of(g, limited.pose)));
+  if (rotary) fmt::print("Maestro targets (quarter-us) are for the commanded pose.\n");
+  return 0;
+}
+
+// --- the workspace report ---
+
+int run_workspace(const IkOptions& o, const pf::Geometry& g) {
+  const pf::WorkspaceReport r = pf::analyse_workspace(g, o.grid);
+  auto shown = [](std::size_t axis, double v) { return axis < 3 ? v : units::to_deg(v); };
+  if (o.format == "json") {
+    std::vector<std::string> axes;
+    for (std::size_t a = 0; a < 6; ++a) {
+      const char* unit = a < 3 ? "m" : "deg";
+      axes.push_back(fmt::format("\"{}\": {{\"negative_{}\": {}, \"positive_{}\": {}}}",
+                                 pf::kAxisNames[a], unit,
+                                 json_number(shown(a, r.single_axis[a].negative), 6), unit,
+                                 json_number(shown(a, r.single_axis[a].positive), 6)));
+    }
+    auto sweep = [](const pf::Sweep& s, const char* unit) {
+      return fmt::format(
+          "{{\"samples\": {}, \"feasible_samples\": {}, \"box_volume_{}\": {}, "
+          "\"feasible_volume_{}\": {}, \"min_condition_number\": {}, "
+          "\"max_condition_number\": {}}}",
+          s.samples, s.feasible_samples, unit, json_number(s.box_volume, 6), unit,
+          json_number(s.feasible_volume, 6), json_number(s.min_condition_number, 6),
+          json_number(s.max_condition_number, 6));
+    };
+    fmt::print(
+        "{{\n  \"platform\": \"{}\",\n  \"neutral_height_m\": {},\n"
+        "  \"neutral_condition_number\": {},\n  \"single_axis\": {{{}}},\n"
+        "  \"combined_fraction\": {},\n  \"translation_sweep\": {},\n  \"rotation_sweep\": "
+        "{}\n}}\n",
+        g.name, json_number(g.neutral_height_m), json_number(r.neutral_condition_number, 6),
+        fmt::join(axes, ", "), json_number(r.combined_fraction, 6), sweep(r.translation, "m3"),
+        sweep(r.rotation, "rad3"));
+    return 0;
+  }
+  fmt::print("platform: {} ({})\n", g.name, o.platform_file);
+  fmt::print("neutral height {:.4f} m, condition number at neutral {:.4g} (limit {:.4g})\n\n",
+             g.neutral_height_m, r.neutral_condition_number, g.max_condition_number);
+  fmt::print("single-axis excursions from neutral (others held at neutral)\n");
+  fmt::print("{:>6} {:>10} {:>10} {:>5}\n", "axis", "negative", "positive", "unit");
+  for (std::size_t a = 0; a < 6; ++a) {
+    fmt::print("{:>6} {:>10.4f} {:>10.4f} {:>5}\n", pf::kAxisNames[a],
+               shown(a, r.single_axis[a].negative), shown(a, r.single_axis[a].positive),
+               a < 3 ? "m" : "deg");
+  }
+  fmt::print(
+      "\ncombined: all six axes at once reach {:.1f}% of their single-axis excursions "
+      "(worst of 64 sign combinations)\n",
+      100.0 * r.combined_fraction);
+  auto sweep = [](const char* what, const pf::Sweep& s, const char* unit) {
+    fmt::print(
+        "{} sweep: {}/{} grid samples feasible, feasible volume {:.4g} {} of a {:.4g} {} "
+        "box, condition number {:.4g}..{:.4g}\n",
+        what, s.feasible_samples, s.samples, s.feasible_volume, unit, s.box_volume, unit,
+        s.min_condition_number, s.max_condition_number);
+  };
+  sweep("translation (no rotation)", r.translation, "m^3");
+  sweep("rotation (centre at neutral)", r.rotation, "rad^3");
+  return 0;
+}
+
+}  // namespace
+
+void register_ik_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<IkOptions>();
+  CLI::App* ik = app.add_subcommand(
+      "ik",
+      "Inverse kinematics of a motion platform: leg lengths, servo angles, Maestro targets, "
+      "Jacobian and feasibility for one pose, or the workspace report (thesis 3.3.1)");
+  ik->add_option("--platform", options->platform_file, "platform geometry YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* pose = ik->add_option("--pose", options->pose_text,
+                              "X Y Z ROLL PITCH YAW from the neutral pose (m and rad unless "
+                              "suffixed: 0.1m, 2ft, 5deg)")
+                   ->expected(6);
+  auto* workspace = ik->add_flag("--workspace", options->workspace, "print the workspace report");
+  pose->excludes(workspace);
+  ik->add_option("--format", options->format, "output format")
+      ->check(CLI::IsMember({"table", "json"}));
+  ik->add_option("--draw", options->draw_file, "write an SVG drawing (top and side view)")
+      ->needs(pose);
+  ik->add_option("--grid", options->grid, "grid points per axis of the workspace sweeps")
+      ->check(CLI::Range(2, 200))
+      ->needs(workspace);
+  ik->callback([options, &exit_code, pose, workspace] {
+    if (pose->count() == 0 && workspace->count() == 0) {
+      throw CLI::ValidationError("ik", "give --pose X Y Z ROLL PITCH YAW or --workspace");
+    }
+    const pf::Geometry g = pf::load_geometry(options->platform_file);
+    exit_code = options->workspace ? run_workspace(*options, g) : run_pose(*options, g);
+  });
+}
+
+}  // namespace aw::apps

@@ -1,0 +1,58 @@
+// Feasibility of a pose and the pull-back of an infeasible request.
+//
+// A pose is feasible when its numbers are finite, every servo closed form is reachable,
+// every actuator (leg length, or servo arm angle) lies inside its limits, and the
+// mechanism's Jacobian is well conditioned (kappa <= max_condition_number, thesis 3.4.2;
+// see jacobian.hpp).
+//
+// pull_back never returns the request as it came when it is infeasible: it moves along
+// the straight line in (x, y, z, roll, pitch, yaw) from the last feasible pose towards
+// the request and bisects to the boundary, returning the feasible end. Components beyond
+// any reachable value (1e6 m, a roll of 40 rad) are first clamped to a box that contains
+// the whole workspace, so the bisection always ends at a fine resolution; a request with
+// a NaN or infinity returns the last feasible pose. Units: m, rad.
+#pragma once
+
+#include "platform/geometry.hpp"
+#include "platform/inverse_kinematics.hpp"
+#include "platform/jacobian.hpp"
+#include "platform/pose.hpp"
+
+namespace aw::platform {
+
+struct Feasibility {
+  bool finite = false;
+  bool reachable = false;
+  bool within_limits = false;
+  bool well_conditioned = false;
+  Conditioning conditioning;
+  InverseKinematics ik;
+  bool feasible() const { return finite && reachable && within_limits && well_conditioned; }
+};
+
+// Everything about one pose (for reports and the ik tool).
+Feasibility assess(const Geometry& geometry, const Pose& pose);
+// The same verdict, stopping at the first failed test (for the per-frame limiter).
+bool is_feasible(const Geometry& geometry, const Pose& pose);
+
+bool is_finite(const Pose& pose);
+// Every actuator of an IK solution inside its position limits.
+bool within_limits(const Geometry& geometry, const InverseKinematics& ik);
+
+// Half the size of a box around neutral that contains every feasible pose's translation.
+double reach_bound_m(const Geometry& geometry);
+
+struct PullBack {
+  Pose pose;             // feasible
+  bool limited = false;  // the request was not feasible as it came
+};
+
+// Bisection resolution along the line: 1 micrometre (angles weighed by Lc).
+inline constexpr double kPullBackResolution_m = 1e-6;
+
+PullBack pull_back(const Geometry& geometry, const Pose& last_feasible, const Pose& request);
+
+// Component-wise straight line between two poses, t in [0, 1].
+Pose interpolate(const Pose& from, const Pose& to, double t);
+
+}  // namespace aw::platform
