@@ -14,9 +14,18 @@ bool is_finite(const Pose& pose) {
 bool within_limits(const Geometry& geometry, const InverseKinematics& ik) {
   if (geometry.type == ActuatorType::rotary_servo) {
     const RotaryServos& sv = geometry.servos;
-    for (double alpha : ik.servo_angles_rad) {
+    for (std::size_t i = 0; i < kLegs; ++i) {
+      const double alpha = ik.servo_angles_rad[i];
       // Written so that NaN fails.
       if (!(alpha >= sv.min_angle_rad && alpha <= sv.max_angle_rad)) return false;
+      // Transmission: the rod's unit vector along the direction the arm tip moves,
+      // t = dH/dalpha / a, with |A - H| = s so no square root is needed.
+      const double beta = sv.arm_plane_angle_rad[i];
+      const double sa = std::sin(alpha);
+      const Eigen::Vector3d t(-sa * std::cos(beta), -sa * std::sin(beta), -std::cos(alpha));
+      const double transmission =
+          (ik.platform_w_m[i] - ik.rod_base_w_m[i]).dot(t) / sv.rod_length_m;
+      if (!(transmission >= kMinServoTransmission)) return false;
     }
     return true;
   }

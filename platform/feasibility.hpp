@@ -3,7 +3,11 @@
 // A pose is feasible when its numbers are finite, every servo closed form is reachable,
 // every actuator (leg length, or servo arm angle) lies inside its limits, and the
 // mechanism's Jacobian is well conditioned (kappa <= max_condition_number, thesis 3.4.2;
-// see jacobian.hpp).
+// see jacobian.hpp). A servo also needs transmission: the component of the rod's unit
+// vector along the arm tip's direction of motion must be at least kMinServoTransmission
+// (rod and arm at least 11.5 deg from lining up). Where they line up the arm angle
+// solution folds over (|L| = sqrt(M^2 + N^2)): the arm can no longer push the rod, and
+// the closed form's two branches meet.
 //
 // pull_back never returns the request as it came when it is infeasible: it moves along
 // the straight line in (x, y, z, roll, pitch, yaw) from the last feasible pose towards
@@ -34,6 +38,8 @@ struct Feasibility {
 Feasibility assess(const Geometry& geometry, const Pose& pose);
 // The same verdict, stopping at the first failed test (for the per-frame limiter).
 bool is_feasible(const Geometry& geometry, const Pose& pose);
+
+inline constexpr double kMinServoTransmission = 0.2;  // sin(11.5 deg)
 
 bool is_finite(const Pose& pose);
 // Every actuator of an IK solution inside its position limits.

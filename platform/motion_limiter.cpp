@@ -27,6 +27,15 @@ LimitedCommand hold(MotionLimiterState& state) {
   return c;
 }
 
+// The pose's own IK gives the commanded actuators (FK found the intended assembly).
+bool reproduces(const Geometry& geometry, const Pose& pose, const PerLeg& q) {
+  const PerLeg ik = actuator_positions(geometry, inverse_kinematics(geometry, pose));
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    if (!(std::abs(ik[i] - q[i]) <= 1e-9)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 LimitedCommand limit_motion(const Geometry& geometry, const ActuatorLimits& limits,
@@ -77,7 +86,7 @@ LimitedCommand limit_motion(const Geometry& geometry, const ActuatorLimits& limi
   c.pose = pulled.pose;
   if (rate_limited) {
     const ForwardKinematics fk = forward_kinematics(geometry, q, state.pose, {12, 1e-12});
-    if (!fk.ok() || !is_feasible(geometry, fk.pose)) {
+    if (!fk.ok() || !is_feasible(geometry, fk.pose) || !reproduces(geometry, fk.pose, q)) {
       ++state.limited_frames;
       ++state.rate_limited_frames;
       LimitedCommand held = hold(state);

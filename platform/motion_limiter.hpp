@@ -10,9 +10,9 @@
 //     then may change by at most max_acceleration * dt from the last frame's velocity;
 //     positions are finally clamped into the limits, which only ever reduces a step;
 //  3. when rate limiting changed anything the commanded pose is recovered by forward
-//     kinematics from the last pose; if that fails or is not feasible the last command
-//     is held. Every command is thus the IK of a feasible pose, within position limits,
-//     and never faster than max_speed.
+//     kinematics from the last pose; if that fails, is not feasible, or its own IK does
+//     not give back the commanded actuators, the last command is held. Every command is thus the IK
+//     of a feasible pose, within position limits, and never faster than max_speed.
 // The OUT OF RANGE flag (thesis 8.5.5) rises whenever step 1 pulls a request back and
 // stays up for 3 s of frame time; counters record how many frames were limited.
 // dt is clamped to at most 0.1 s; a non-finite or non-positive dt holds the last command.

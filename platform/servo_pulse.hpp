@@ -2,7 +2,7 @@
 //     pulse_us = neutral_pulse_us + trim_us + direction * us_per_deg * alpha_deg
 //     target   = round(4 * pulse_us)          (quarter-microseconds, 6000 = 1500 us)
 // The angle is clamped to the servo's limits first, so a target is always one that the
-// limits allow, whatever comes in (NaN maps to the neutral angle).
+// limits allow, whatever comes in (NaN and infinities map to the neutral angle).
 #pragma once
 
 #include <array>

@@ -1,0 +1,104 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "common/units.hpp"
+#include "platform/feasibility.hpp"
+#include "reference_platforms.hpp"
+
+using namespace aw::platform;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Where along from -> to a pose lies, if it lies on that line (component-wise).
+double fraction_along(const Pose& from, const Pose& to, const Pose& p) {
+  const double t = (p.roll_rad - from.roll_rad) / (to.roll_rad - from.roll_rad);
+  CHECK((interpolate(from, to, t).p_w_m - p.p_w_m).norm() < 1e-12);
+  CHECK(interpolate(from, to, t).pitch_rad == doctest::Approx(p.pitch_rad));
+  CHECK(interpolate(from, to, t).yaw_rad == doctest::Approx(p.yaw_rad));
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("a feasible request passes unchanged") {
+  const Geometry& g = testing::model();
+  testing::RandomPoses poses(g, testing::model_range(), 1);
+  for (int k = 0; k < 100; ++k) {
+    const Pose p = poses.next();
+    const PullBack r = pull_back(g, neutral_pose(g), p);
+    CHECK_FALSE(r.limited);
+    CHECK(r.pose.p_w_m == p.p_w_m);
+    CHECK(r.pose.roll_rad == p.roll_rad);
+  }
+}
+
+TEST_CASE("an infeasible request is pulled back along the line to the workspace boundary") {
+  for (const Geometry* g : {&testing::model(), &testing::full_size()}) {
+    const Pose start = neutral_pose(*g);
+    Pose request = start;
+    request.p_w_m += Eigen::Vector3d(0.3, -0.2, 0.1) * g->neutral_height_m;
+    request.roll_rad = 0.6;
+    request.pitch_rad = -0.3;
+    request.yaw_rad = 0.4;
+    REQUIRE_FALSE(is_feasible(*g, request));
+    const PullBack r = pull_back(*g, start, request);
+    CHECK(r.limited);
+    CHECK(is_feasible(*g, r.pose));
+    const double t = fraction_along(start, request, r.pose);
+    CHECK(t > 0.0);
+    CHECK(t < 1.0);
+    // The boundary: a few micrometres further along is infeasible.
+    const double length = (request.p_w_m - start.p_w_m).norm();
+    CHECK_FALSE(is_feasible(*g, interpolate(start, request, t + 5e-6 / length)));
+  }
+}
+
+TEST_CASE("NaN, infinities and absurd sizes never come back as a command") {
+  const Geometry& g = testing::model();
+  const Pose last = testing::RandomPoses(g, testing::model_range(), 2).next();
+  const double bad_values[] = {kNaN, kInf, -kInf, 1e6, -1e6, 1e300};
+  for (double bad : bad_values) {
+    for (int component = 0; component < 6; ++component) {
+      Pose request = last;
+      if (component < 3) request.p_w_m[component] = bad;
+      if (component == 3) request.roll_rad = bad;
+      if (component == 4) request.pitch_rad = bad;
+      if (component == 5) request.yaw_rad = bad;
+      const PullBack r = pull_back(g, last, request);
+      CHECK(r.limited);
+      CHECK(is_feasible(g, r.pose));
+      if (!std::isfinite(bad)) {
+        CHECK(r.pose.p_w_m == last.p_w_m);  // holds the last feasible pose
+      }
+    }
+  }
+}
+
+TEST_CASE("an infeasible 'last feasible' pose is not trusted: the line starts at neutral") {
+  const Geometry& g = testing::full_size();
+  Pose bogus = neutral_pose(g);
+  bogus.p_w_m.z() -= 5.0;
+  Pose request = neutral_pose(g);
+  request.p_w_m.x() += 1.0;
+  const PullBack r = pull_back(g, bogus, request);
+  CHECK(is_feasible(g, r.pose));
+  CHECK(r.pose.p_w_m.z() == doctest::Approx(neutral_pose(g).p_w_m.z()));
+  CHECK(r.pose.p_w_m.x() > 0.2);  // the full-size base surges more than 0.2 m
+}
+
+TEST_CASE("servo limits: a pose that needs more than the travel is not feasible") {
+  const Geometry& g = testing::model();
+  Pose pose = neutral_pose(g);
+  pose.p_w_m.z() -= 0.015;  // 15 mm heave up lifts every arm by about 37 deg
+  const Feasibility f = assess(g, pose);
+  CHECK(f.feasible());
+  pose.p_w_m.z() -= 0.015;  // 30 mm needs more than the 60 deg travel
+  const Feasibility g2 = assess(g, pose);
+  CHECK_FALSE(g2.feasible());
+  CHECK_FALSE(g2.within_limits);
+}
