@@ -11,27 +11,44 @@ bool is_finite(const Pose& pose) {
          std::isfinite(pose.yaw_rad);
 }
 
-bool within_limits(const Geometry& geometry, const InverseKinematics& ik) {
-  if (geometry.type == ActuatorType::rotary_servo) {
-    const RotaryServos& sv = geometry.servos;
-    for (std::size_t i = 0; i < kLegs; ++i) {
-      const double alpha = ik.servo_angles_rad[i];
-      // Written so that NaN fails.
-      if (!(alpha >= sv.min_angle_rad && alpha <= sv.max_angle_rad)) return false;
-      // Transmission: the rod's unit vector along the direction the arm tip moves,
-      // t = dH/dalpha / a, with |A - H| = s so no square root is needed.
-      const double beta = sv.arm_plane_angle_rad[i];
-      const double sa = std::sin(alpha);
-      const Eigen::Vector3d t(-sa * std::cos(beta), -sa * std::sin(beta), -std::cos(alpha));
-      const double transmission =
-          (ik.platform_w_m[i] - ik.rod_base_w_m[i]).dot(t) / sv.rod_length_m;
-      if (!(transmission >= kMinServoTransmission)) return false;
-    }
-    return true;
+namespace {
+
+// Leg i of an IK solution inside its limits (header comment), NaN failing every test.
+bool leg_within_limits(const Geometry& geometry, const InverseKinematics& ik, std::size_t i) {
+  if (geometry.type != ActuatorType::rotary_servo) {
+    const double l = ik.leg_lengths_m[i];
+    return l >= geometry.linear.min_length_m && l <= geometry.linear.max_length_m;
   }
-  const LinearActuators& la = geometry.linear;
-  for (double l : ik.leg_lengths_m) {
-    if (!(l >= la.min_length_m && l <= la.max_length_m)) return false;
+  const RotaryServos& sv = geometry.servos;
+  const double alpha = ik.servo_angles_rad[i];
+  if (!(alpha >= sv.min_angle_rad && alpha <= sv.max_angle_rad)) return false;
+  // Transmission: the rod's unit vector along the direction the arm tip moves,
+  // t = dH/dalpha / a = (e_z cos(beta), e_z sin(beta), -(e_x cos(beta) + e_y sin(beta)))
+  // with e = (H - B) / a (geometry.hpp); |A - H| = s, so no square root is needed.
+  const double cb = sv.arm_plane_cos[i], sb = sv.arm_plane_sin[i];
+  const Eigen::Vector3d e = (ik.rod_base_w_m[i] - geometry.base_w_m[i]) / sv.arm_length_m;
+  const Eigen::Vector3d t(e.z() * cb, e.z() * sb, -(e.x() * cb + e.y() * sb));
+  const double transmission =
+      (ik.platform_w_m[i] - ik.rod_base_w_m[i]).dot(t) / sv.rod_length_m;
+  return transmission >= kMinServoTransmission;
+}
+
+}  // namespace
+
+bool within_limits(const Geometry& geometry, const InverseKinematics& ik) {
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    if (!leg_within_limits(geometry, ik, i)) return false;
+  }
+  return true;
+}
+
+bool actuators_feasible(const Geometry& geometry, const Pose& pose, InverseKinematics& ik) {
+  if (!is_finite(pose)) return false;
+  const Eigen::Matrix3d r = rotation_wb(pose);
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    if (!solve_leg(geometry, i, pose.p_w_m, r, ik) || !leg_within_limits(geometry, ik, i)) {
+      return false;
+    }
   }
   return true;
 }
@@ -51,9 +68,8 @@ Feasibility assess(const Geometry& geometry, const Pose& pose) {
 }
 
 bool is_feasible(const Geometry& geometry, const Pose& pose) {
-  if (!is_finite(pose)) return false;
-  const InverseKinematics ik = inverse_kinematics(geometry, pose);
-  if (!ik.reachable || !within_limits(geometry, ik)) return false;
+  InverseKinematics ik;
+  if (!actuators_feasible(geometry, pose, ik)) return false;
   return !conditioning(geometry, kinematic_jacobian(geometry, ik, pose.p_w_m)).near_singular;
 }
 
@@ -110,19 +126,26 @@ PullBack pull_back(const Geometry& geometry, const Pose& last_feasible, const Po
       (target.p_w_m - start.p_w_m).norm() + lc * (std::abs(target.roll_rad - start.roll_rad) +
                                                   std::abs(target.pitch_rad - start.pitch_rad) +
                                                   std::abs(target.yaw_rad - start.yaw_rad));
-  // Feasible at lo, infeasible (or unknown) at hi; halve until hi - lo is one resolution.
   const int steps = std::clamp(
       static_cast<int>(std::ceil(std::log2(distance / kPullBackResolution_m + 1.0))), 1, 60);
-  double lo = 0.0, hi = 1.0;
-  for (int k = 0; k < steps; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    if (is_feasible(geometry, interpolate(start, target, mid))) {
-      lo = mid;
-    } else {
-      hi = mid;
+  // Feasible at lo, infeasible (or unknown) at hi; halve until hi - lo is one resolution.
+  auto bisect = [&](double lo, double hi, auto&& feasible) {
+    for (int k = 0; k < steps; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (feasible(interpolate(start, target, mid)) ? lo : hi) = mid;
     }
-  }
-  return {interpolate(start, target, lo), true};
+    return lo;
+  };
+  // First to the actuator limits, which is cheap and almost always the binding bound;
+  // only if the Jacobian is ill conditioned there, again with the full test.
+  InverseKinematics ik;
+  const double t_limits = bisect(0.0, 1.0, [&](const Pose& p) {
+    return actuators_feasible(geometry, p, ik);
+  });
+  const Pose at_limits = interpolate(start, target, t_limits);
+  if (is_feasible(geometry, at_limits)) return {at_limits, true};
+  const double t = bisect(0.0, t_limits, [&](const Pose& p) { return is_feasible(geometry, p); });
+  return {interpolate(start, target, t), true};
 }
 
 }  // namespace aw::platform

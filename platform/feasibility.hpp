@@ -11,7 +11,8 @@
 //
 // pull_back never returns the request as it came when it is infeasible: it moves along
 // the straight line in (x, y, z, roll, pitch, yaw) from the last feasible pose towards
-// the request and bisects to the boundary, returning the feasible end. Components beyond
+// the request and bisects to the boundary, returning the feasible end: first to the
+// actuator limits, then, only if the Jacobian is ill conditioned there, to the full test. Components beyond
 // any reachable value (1e6 m, a roll of 40 rad) are first clamped to a box that contains
 // the whole workspace, so the bisection always ends at a fine resolution; a request with
 // a NaN or infinity returns the last feasible pose. Units: m, rad.
@@ -42,8 +43,11 @@ bool is_feasible(const Geometry& geometry, const Pose& pose);
 inline constexpr double kMinServoTransmission = 0.2;  // sin(11.5 deg)
 
 bool is_finite(const Pose& pose);
-// Every actuator of an IK solution inside its position limits.
+// Every actuator of an IK solution inside its position limits (and servo transmission).
 bool within_limits(const Geometry& geometry, const InverseKinematics& ik);
+// Finite, reachable and within limits, computing the IK leg by leg into ik and stopping
+// at the first leg that fails (the Jacobian is not looked at).
+bool actuators_feasible(const Geometry& geometry, const Pose& pose, InverseKinematics& ik);
 
 // Half the size of a box around neutral that contains every feasible pose's translation.
 double reach_bound_m(const Geometry& geometry);
@@ -53,8 +57,9 @@ struct PullBack {
   bool limited = false;  // the request was not feasible as it came
 };
 
-// Bisection resolution along the line: 1 micrometre (angles weighed by Lc).
-inline constexpr double kPullBackResolution_m = 1e-6;
+// Bisection resolution along the line: 10 micrometres (angles weighed by Lc), about one
+// Maestro quarter-microsecond step on the desktop model's 25 mm servo arms.
+inline constexpr double kPullBackResolution_m = 1e-5;
 
 PullBack pull_back(const Geometry& geometry, const Pose& last_feasible, const Pose& request);
 

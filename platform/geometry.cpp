@@ -86,6 +86,8 @@ RotaryServos read_servos(const YamlMap& act) {
   for (std::size_t i = 0; i < kLegs; ++i) {
     const YamlMap m = list.map(i);
     sv.arm_plane_angle_rad[i] = units::from_deg(m.get<double>("arm_plane_angle_deg"));
+    sv.arm_plane_cos[i] = std::cos(sv.arm_plane_angle_rad[i]);
+    sv.arm_plane_sin[i] = std::sin(sv.arm_plane_angle_rad[i]);
     sv.channels[i] = read_channel(m);
     // The pulse at either end of the travel must be one the Maestro can send (its targets
     // are 14-bit quarter-microseconds) and a servo accepts.
@@ -136,11 +138,12 @@ double neutral_height(const Geometry& g, const YamlMap& root) {
 }  // namespace
 
 Eigen::Vector3d horn_tip_w_m(const Geometry& geometry, std::size_t leg, double alpha_rad) {
-  const double a = geometry.servos.arm_length_m;
-  const double beta = geometry.servos.arm_plane_angle_rad[leg];
+  const RotaryServos& sv = geometry.servos;
+  const double a = sv.arm_length_m;
   const double ca = std::cos(alpha_rad);
   return geometry.base_w_m[leg] +
-         a * Eigen::Vector3d(ca * std::cos(beta), ca * std::sin(beta), -std::sin(alpha_rad));
+         a * Eigen::Vector3d(ca * sv.arm_plane_cos[leg], ca * sv.arm_plane_sin[leg],
+                             -std::sin(alpha_rad));
 }
 
 Pose neutral_pose(const Geometry& geometry) {

@@ -60,6 +60,8 @@ struct RotaryServos {
   double max_speed_radps = 0.0;
   double max_acceleration_radps2 = 0.0;
   PerLeg arm_plane_angle_rad{};  // beta_i, heading of arm i's plane in W
+  PerLeg arm_plane_cos{};        // cos(beta_i), sin(beta_i): derived at load
+  PerLeg arm_plane_sin{};
   std::array<ServoChannel, kLegs> channels{};
 };
 

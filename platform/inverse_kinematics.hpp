@@ -33,6 +33,12 @@ InverseKinematics inverse_kinematics(const Geometry& geometry, const Pose& pose)
 double servo_arm_angle(double arm_length_m, double rod_length_m, double beta_rad,
                        const Eigen::Vector3d& leg_w_m);
 
+// Leg i alone (A_i, |l_i|, and for servos alpha_i and H_i) into ik; false when the servo
+// cannot reach (ik.reachable is then cleared). inverse_kinematics() runs it for every leg;
+// the feasibility test runs it leg by leg and stops at the first leg out of limits.
+bool solve_leg(const Geometry& geometry, std::size_t leg, const Eigen::Vector3d& p_w_m,
+               const Eigen::Matrix3d& r_wb, InverseKinematics& ik);
+
 // What the actuators are commanded to: leg lengths (linear) or arm angles (rotary).
 PerLeg actuator_positions(const Geometry& geometry, const InverseKinematics& ik);
 

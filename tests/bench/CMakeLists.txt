@@ -9,3 +9,5 @@ function(aw_add_benchmark name)
 endfunction()
 
 aw_add_benchmark(bench_maestro SOURCES bench_maestro.cpp DEPS aeroworks::comms)
+aw_add_benchmark(bench_platform SOURCES bench_platform.cpp DEPS aeroworks::platform)
+target_compile_definitions(bench_platform PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

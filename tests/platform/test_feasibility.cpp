@@ -52,9 +52,8 @@ TEST_CASE("an infeasible request is pulled back along the line to the workspace 
     const double t = fraction_along(start, request, r.pose);
     CHECK(t > 0.0);
     CHECK(t < 1.0);
-    // The boundary: a few micrometres further along is infeasible.
-    const double length = (request.p_w_m - start.p_w_m).norm();
-    CHECK_FALSE(is_feasible(*g, interpolate(start, request, t + 5e-6 / length)));
+    // The boundary: 1e-4 of the line further along is infeasible.
+    CHECK_FALSE(is_feasible(*g, interpolate(start, request, t + 1e-4)));
   }
 }
 
