@@ -28,8 +28,7 @@ bool leg_within_limits(const Geometry& geometry, const InverseKinematics& ik, st
   const double cb = sv.arm_plane_cos[i], sb = sv.arm_plane_sin[i];
   const Eigen::Vector3d e = (ik.rod_base_w_m[i] - geometry.base_w_m[i]) / sv.arm_length_m;
   const Eigen::Vector3d t(e.z() * cb, e.z() * sb, -(e.x() * cb + e.y() * sb));
-  const double transmission =
-      (ik.platform_w_m[i] - ik.rod_base_w_m[i]).dot(t) / sv.rod_length_m;
+  const double transmission = (ik.platform_w_m[i] - ik.rod_base_w_m[i]).dot(t) / sv.rod_length_m;
   return transmission >= kMinServoTransmission;
 }
 
@@ -113,9 +112,60 @@ Pose clamp_to_box(const Geometry& geometry, const Pose& request) {
 
 }  // namespace
 
-PullBack pull_back(const Geometry& geometry, const Pose& last_feasible, const Pose& request) {
-  const Pose start = is_feasible(geometry, last_feasible) ? last_feasible : neutral_pose(geometry);
-  if (!is_finite(request)) return {start, true};
+namespace {
+
+// Conditioning margin kappa_max - kappa at a pose; negative when not actuator-feasible.
+double conditioning_margin(const Geometry& geometry, const Pose& pose) {
+  InverseKinematics ik;
+  if (!actuators_feasible(geometry, pose, ik)) return -geometry.max_condition_number;
+  const double kappa =
+      conditioning(geometry, kinematic_jacobian(geometry, ik, pose.p_w_m)).condition_number;
+  return std::isfinite(kappa) ? geometry.max_condition_number - kappa
+                              : -geometry.max_condition_number;
+}
+
+// The second pass: the largest t in [0, hi] with kappa <= kappa_max, for a line whose
+// start is well conditioned and whose end hi is not. kappa is smooth along the line, so
+// regula falsi (Illinois variant) brackets the crossing in a few steps; a step whose
+// pose fails the actuator limits halves the bracket instead, and the bracket is never
+// narrowed more than max_steps times, as in plain bisection.
+// Returns -1 when the start itself fails.
+double condition_boundary(const Geometry& geometry, const Pose& start, const Pose& target,
+                          double hi, double f_hi, int max_steps) {
+  double lo = 0.0;
+  double f_lo = conditioning_margin(geometry, start);
+  if (!(f_lo >= 0.0)) return -1.0;
+  const double resolution = hi / std::ldexp(1.0, max_steps);
+  int side = 0;  // which end moved last, for the Illinois halving
+  for (int k = 0; k < max_steps && hi - lo > resolution; ++k) {
+    double mid = f_hi < 0.0 && f_hi > -geometry.max_condition_number
+                     ? lo + (hi - lo) * f_lo / (f_lo - f_hi)
+                     : 0.5 * (lo + hi);
+    // Keep each step inside the bracket's middle 98 %, so the bracket always shrinks.
+    mid = std::clamp(mid, lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo));
+    const double f = conditioning_margin(geometry, interpolate(start, target, mid));
+    if (f >= 0.0) {
+      lo = mid;
+      f_lo = f;
+      if (side == +1) f_hi *= 0.5;
+      side = +1;
+      if (f < 1e-4 * geometry.max_condition_number) break;  // on the boundary
+    } else {
+      hi = mid;
+      f_hi = f;
+      if (side == -1) f_lo *= 0.5;
+      side = -1;
+    }
+  }
+  return lo;
+}
+
+PullBack pull_back_from(const Geometry& geometry, const Pose& start, const Pose& request,
+                        bool start_checked) {
+  if (!is_finite(request)) {
+    if (start_checked || is_feasible(geometry, start)) return {start, true};
+    return {neutral_pose(geometry), true};
+  }
   const Pose target = clamp_to_box(geometry, request);
   const bool clamped = target.p_w_m != request.p_w_m || target.roll_rad != request.roll_rad ||
                        target.pitch_rad != request.pitch_rad || target.yaw_rad != request.yaw_rad;
@@ -139,13 +189,23 @@ PullBack pull_back(const Geometry& geometry, const Pose& last_feasible, const Po
   // First to the actuator limits, which is cheap and almost always the binding bound;
   // only if the Jacobian is ill conditioned there, again with the full test.
   InverseKinematics ik;
-  const double t_limits = bisect(0.0, 1.0, [&](const Pose& p) {
-    return actuators_feasible(geometry, p, ik);
-  });
+  const double t_limits =
+      bisect(0.0, 1.0, [&](const Pose& p) { return actuators_feasible(geometry, p, ik); });
   const Pose at_limits = interpolate(start, target, t_limits);
-  if (is_feasible(geometry, at_limits)) return {at_limits, true};
-  const double t = bisect(0.0, t_limits, [&](const Pose& p) { return is_feasible(geometry, p); });
-  return {interpolate(start, target, t), true};
+  const double f_limits = conditioning_margin(geometry, at_limits);
+  if (f_limits >= 0.0) return {at_limits, true};
+  // Every pose the second pass keeps has passed the full test (margin >= 0).
+  const double t = condition_boundary(geometry, start, target, t_limits, f_limits, steps);
+  if (t >= 0.0) return {interpolate(start, target, t), true};
+  // Only when the start itself was not feasible: start again from neutral.
+  if (start_checked) return {start, true};
+  return pull_back_from(geometry, neutral_pose(geometry), request, true);
+}
+
+}  // namespace
+
+PullBack pull_back(const Geometry& geometry, const Pose& last_feasible, const Pose& request) {
+  return pull_back_from(geometry, last_feasible, request, false);
 }
 
 }  // namespace aw::platform

@@ -12,9 +12,9 @@
 // pull_back never returns the request as it came when it is infeasible: it moves along
 // the straight line in (x, y, z, roll, pitch, yaw) from the last feasible pose towards
 // the request and bisects to the boundary, returning the feasible end: first to the
-// actuator limits, then, only if the Jacobian is ill conditioned there, to the full test. Components beyond
-// any reachable value (1e6 m, a roll of 40 rad) are first clamped to a box that contains
-// the whole workspace, so the bisection always ends at a fine resolution; a request with
+// actuator limits, then, only if the Jacobian is ill conditioned there, to the full test.
+// Components beyond any reachable value (1e6 m, a roll of 40 rad) are first clamped to a box that
+// contains the whole workspace, so the bisection always ends at a fine resolution; a request with
 // a NaN or infinity returns the last feasible pose. Units: m, rad.
 #pragma once
 

@@ -141,9 +141,9 @@ Eigen::Vector3d horn_tip_w_m(const Geometry& geometry, std::size_t leg, double a
   const RotaryServos& sv = geometry.servos;
   const double a = sv.arm_length_m;
   const double ca = std::cos(alpha_rad);
-  return geometry.base_w_m[leg] +
-         a * Eigen::Vector3d(ca * sv.arm_plane_cos[leg], ca * sv.arm_plane_sin[leg],
-                             -std::sin(alpha_rad));
+  return geometry.base_w_m[leg] + a * Eigen::Vector3d(ca * sv.arm_plane_cos[leg],
+                                                      ca * sv.arm_plane_sin[leg],
+                                                      -std::sin(alpha_rad));
 }
 
 Pose neutral_pose(const Geometry& geometry) {

@@ -64,9 +64,8 @@ bool solve_leg(const Geometry& geometry, std::size_t i, const Eigen::Vector3d& p
   }
   // H_i(alpha), geometry.hpp.
   const double a = sv.arm_length_m;
-  ik.rod_base_w_m[i] = geometry.base_w_m[i] + a * Eigen::Vector3d(arm.cos_angle * cb,
-                                                                  arm.cos_angle * sb,
-                                                                  -arm.sin_angle);
+  ik.rod_base_w_m[i] = geometry.base_w_m[i] +
+                       a * Eigen::Vector3d(arm.cos_angle * cb, arm.cos_angle * sb, -arm.sin_angle);
   return true;
 }
 

@@ -124,6 +124,47 @@ void BM_PullBackWorstCaseLegs(benchmark::State& state) {
 }
 BENCHMARK(BM_PullBackWorstCaseLegs);
 
+// From a pose just inside the boundary to one just outside: every bisection step lands
+// near the boundary, so no step can stop at the first leg.
+void BM_PullBackAcrossBoundaryServos(benchmark::State& state) {
+  const pf::Geometry& g = model();
+  pf::Pose out = pf::neutral_pose(g);
+  out.p_w_m += Eigen::Vector3d(0.2, 0.1, -0.05);
+  out.roll_rad = 0.5;
+  const pf::Pose edge = pf::pull_back(g, pf::neutral_pose(g), out).pose;
+  const pf::Pose inside = pf::interpolate(pf::neutral_pose(g), edge, 0.99);
+  const pf::Pose outside = pf::interpolate(pf::neutral_pose(g), edge, 1.01);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(outside.p_w_m.data());
+    const pf::PullBack r = pf::pull_back(g, inside, outside);
+    benchmark::DoNotOptimize(r.pose.p_w_m.data());
+  }
+}
+BENCHMARK(BM_PullBackAcrossBoundaryServos);
+
+// The rarer second pass: a bound on the condition number that binds before the leg
+// limits (the shipped files never do this), so the bisection runs twice.
+void BM_PullBackConditioningBoundLegs(benchmark::State& state) {
+  pf::Geometry g = full_size();
+  g.max_condition_number = 7.3;  // 7.02 at neutral, rising with rotation
+  pf::Pose request = pf::neutral_pose(g);
+  request.roll_rad = 10.0;
+  request.pitch_rad = -10.0;
+  request.yaw_rad = 10.0;
+  const pf::Pose last = pf::neutral_pose(g);
+  const pf::Pose result = pf::pull_back(g, last, request).pose;
+  const pf::Feasibility f = pf::assess(g, result);
+  // Where the first pass stopped the Jacobian was too ill conditioned.
+  if (!f.feasible() || f.conditioning.condition_number < 7.29)
+    state.SkipWithError("kappa not binding");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(request.p_w_m.data());
+    const pf::PullBack r = pf::pull_back(g, last, request);
+    benchmark::DoNotOptimize(r.pose.p_w_m.data());
+  }
+}
+BENCHMARK(BM_PullBackConditioningBoundLegs);
+
 // A whole limiter frame with a request that both leaves the workspace and moves faster
 // than the actuators: pull-back, rate limiting and FK of the limited actuators.
 void BM_LimitMotionFrameServos(benchmark::State& state) {

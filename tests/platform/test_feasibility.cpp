@@ -101,3 +101,26 @@ TEST_CASE("servo limits: a pose that needs more than the travel is not feasible"
   CHECK_FALSE(g2.feasible());
   CHECK_FALSE(g2.within_limits);
 }
+
+TEST_CASE("where the condition number bound binds first, the pull-back stops on that bound") {
+  Geometry g = testing::full_size();
+  g.max_condition_number = 7.3;  // 7.02 at neutral, rising with rotation
+  const Pose start = neutral_pose(g);
+  Pose request = start;
+  request.roll_rad = 0.3;
+  request.pitch_rad = -0.3;
+  request.yaw_rad = 0.3;
+  const Feasibility far = assess(g, request);
+  REQUIRE_FALSE(far.feasible());
+  const PullBack r = pull_back(g, start, request);
+  CHECK(r.limited);
+  const Feasibility f = assess(g, r.pose);
+  CHECK(f.feasible());
+  const double t = fraction_along(start, request, r.pose);
+  CHECK(t > 0.0);
+  // The actuators could go further: the stop is the conditioning bound.
+  InverseKinematics ik;
+  CHECK(actuators_feasible(g, interpolate(start, request, std::min(1.0, t * 1.01)), ik));
+  CHECK(f.conditioning.condition_number == doctest::Approx(7.3).epsilon(1e-3));
+  CHECK_FALSE(is_feasible(g, interpolate(start, request, t + 1e-4)));
+}
