@@ -201,8 +201,8 @@ int run_pose(const IkOptions& o, const pf::Geometry& g) {
              yes_no(f.well_conditioned));
   fmt::print("det J: {:.6g} m^3   condition number: {:.4g} (limit {:.4g})\n", det, kappa,
              g.max_condition_number);
-  fmt::print("\n{:>3} {:>10} {:>10}", "leg", "length_m", rotary ? "servo_deg" : "");
-  if (rotary) fmt::print(" {:>7} {:>8} {:>8}", "channel", "pulse_us", "target");
+  fmt::print("\n{:>3} {:>10}", "leg", "length_m");
+  if (rotary) fmt::print(" {:>10} {:>7} {:>8} {:>8}", "servo_deg", "channel", "pulse_us", "target");
   fmt::print("\n");
   for (std::size_t i = 0; i < pf::kLegs; ++i) {
     fmt::print("{:>3} {:>10.5f}", i, f.ik.leg_lengths_m[i]);

@@ -6,3 +6,36 @@ set_tests_properties("apps: --version prints the project version" PROPERTIES
 add_test(NAME "apps: --help lists the program" COMMAND aeroworks --help)
 set_tests_properties("apps: --help lists the program" PROPERTIES
   PASS_REGULAR_EXPRESSION "AeroWorks")
+
+# aeroworks ik (platform inverse kinematics), run from the repository root.
+function(aw_ik_test name expected)
+  add_test(NAME "apps: ik ${name}" COMMAND ${ARGN})
+  set_tests_properties("apps: ik ${name}" PROPERTIES
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
+endfunction()
+set(AW_MODEL data/platform/aeroworks-model.yaml)
+aw_ik_test("neutral pose of the desktop model: level arms, 1500 us on every channel"
+  "feasible: yes.*  0 +0.11288 +0.000 +0 +1500.0 +6000\n.*  5 +0.11288 +0.000 +5 +1500.0 +6000\n"
+  aeroworks ik --platform ${AW_MODEL} --pose 0 0 0 0 0 0)
+aw_ik_test("JSON has every documented key"
+  "\"leg_lengths_m\": .*\"servo_angles_deg\": .*\"maestro_targets\": .*\"jacobian_det\": .*\"condition_number\": .*\"feasible\": true.*\"limited_pose\": .*\"base_joints_m\": .*\"platform_joints_m\": "
+  aeroworks ik --platform ${AW_MODEL} --pose 0.01 -0.005 -0.003 5deg -2deg 0 --format json)
+aw_ik_test("JSON parses even where servo angles are not numbers"
+  "\"feasible\": false"
+  sh -c "$<TARGET_FILE:aeroworks> ik --platform ${AW_MODEL} --pose 1 0 0 0 0 0 --format json | python3 -m json.tool")
+aw_ik_test("an unreachable pose is pulled back and flagged"
+  "feasible: no.*commanded pose \\(pulled back: OUT OF RANGE\\): x \\+0\\.0[0-9]+ m"
+  aeroworks ik --platform ${AW_MODEL} --pose 1 0 0 0 0 0)
+aw_ik_test("a unit the angle does not take is refused"
+  "'10furlong': unknown unit 'furlong' \\(accepted: deg, rad\\)"
+  aeroworks ik --platform data/platform/full-size.yaml --pose 0 0 0 10furlong 0 0)
+aw_ik_test("a bad platform file names file, line and key"
+  "tests/apps/bad-platform.yaml:3: colour: unknown key"
+  aeroworks ik --platform tests/apps/bad-platform.yaml --pose 0 0 0 0 0 0)
+aw_ik_test("the workspace report lists every axis"
+  "x +-0\\.[0-9]+ +0\\.[0-9]+ +m.*yaw +-[0-9.]+ +[0-9.]+ +deg.*combined: .*translation .*sweep: .*rotation .*sweep: "
+  aeroworks ik --platform data/platform/full-size.yaml --workspace --grid 5)
+# Two views of 6 base edges, 6 plate edges, 6 servo arms and 6 rods; parsed as XML.
+aw_ik_test("--draw writes an SVG with the base, plate, arms and rods in two views"
+  "^48 lines\n$"
+  sh -c "$<TARGET_FILE:aeroworks> ik --platform ${AW_MODEL} --pose 0 0 0 0 0 10deg --draw ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg >/dev/null && python3 -c \"print(len(__import__('xml.dom.minidom').dom.minidom.parse(__import__('sys').argv[1]).getElementsByTagName('line')), 'lines')\" ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg")
