@@ -2,6 +2,9 @@
 // y right, z down). A joint S_i given in the platform body frame b sits in W at
 //     A_i = p + R(yaw, pitch, roll) S_i                       (thesis eqs. 3.1-3.7)
 // with R = Rz(yaw) Ry(pitch) Rx(roll), the 3-2-1 rotation of aerospace practice.
+// p_w_m is absolute in W, so the neutral upper platform sits at negative z,
+// (0, 0, -Geometry::neutral_height_m); head_frame.hpp converts displacements from neutral
+// (and washout outputs referenced to the pilot's head) into a Pose.
 // Units: metres and radians.
 #pragma once
 

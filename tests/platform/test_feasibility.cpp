@@ -124,3 +124,21 @@ TEST_CASE("where the condition number bound binds first, the pull-back stops on 
   CHECK(f.conditioning.condition_number == doctest::Approx(7.3).epsilon(1e-3));
   CHECK_FALSE(is_feasible(g, interpolate(start, request, t + 1e-4)));
 }
+
+TEST_CASE("a servo whose rod lines up with its arm is not feasible, inside its angle travel") {
+  const Geometry& g = testing::model();
+  InverseKinematics ik = inverse_kinematics(g, neutral_pose(g));
+  REQUIRE(within_limits(g, ik));
+  // Put upper joint 0 on the arm's own line, one rod length beyond the level horn tip:
+  // the arm angle (0) is mid-travel, but the arm can no longer push the rod.
+  const Eigen::Vector3d arm = ik.rod_base_w_m[0] - g.base_w_m[0];
+  ik.platform_w_m[0] = ik.rod_base_w_m[0] + g.servos.rod_length_m * arm.normalized();
+  CHECK(std::abs(ik.servo_angles_rad[0]) < 1e-12);
+  CHECK_FALSE(within_limits(g, ik));
+  // Tilting the rod 30 deg up from the arm's line gives transmission sin(30) = 0.5: fine.
+  const Eigen::Vector3d up(0.0, 0.0, -1.0);
+  ik.platform_w_m[0] =
+      ik.rod_base_w_m[0] +
+      g.servos.rod_length_m * (std::cos(0.5236) * arm.normalized() + std::sin(0.5236) * up);
+  CHECK(within_limits(g, ik));
+}
