@@ -7,6 +7,10 @@
 #include "apps/monitor_command.hpp"
 #include "aw/version.hpp"
 
+namespace aw::apps {
+void register_ik_command(CLI::App& app, int& exit_code);  // ik_command.cpp
+}  // namespace aw::apps
+
 int main(int argc, char** argv) {
   CLI::App app{
       "AeroWorks: a 6DOF flight simulator that drives a Stewart motion platform through a "
@@ -15,6 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   aw::apps::add_monitor_command(app, exit_code);
+  aw::apps::register_ik_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -14,3 +14,5 @@ target_compile_definitions(bench_cueing PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_
 aw_add_benchmark(bench_dds SOURCES bench_dds.cpp DEPS aeroworks::comms_dds)
 aw_add_benchmark(bench_aircraft_core SOURCES bench_aircraft_core.cpp DEPS aeroworks::aircraft)
 target_compile_definitions(bench_aircraft_core PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+aw_add_benchmark(bench_platform SOURCES bench_platform.cpp DEPS aeroworks::platform)
+target_compile_definitions(bench_platform PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
