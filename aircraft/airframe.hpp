@@ -68,7 +68,6 @@ class Airframe final : public ForceModel {
                           std::span<const double> x, std::span<double> xdot) const;
 
   const AirframeParams& params() const { return p_; }
-  double runway_elevation_m() const { return p_.gear ? p_.gear->runway.elevation_m : 0.0; }
 
   // Index of the first state of each kind (meaningful when that kind exists).
   std::size_t jet_state(std::size_t i) const { return jet_first_ + i; }

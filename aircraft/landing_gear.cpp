@@ -27,7 +27,7 @@ double contact_height_m(const GearParams& p, const ContactPoint& c, const Flight
                         const Eigen::Vector3d& cg_m, double rolled_distance_m) {
   const Eigen::Vector3d r_n = fc.r_nb * (c.position_m - cg_m);
   const double ground = runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
-  return (fc.altitude_m - p.runway.elevation_m) - r_n.z() - ground;
+  return fc.height_agl_m - r_n.z() - ground;
 }
 
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
@@ -74,16 +74,16 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
 GearParams read_gear_params(const YamlMap& gear) {
   GearParams p;
   p.slip_speed_mps = gear.positive("slip_speed_mps");
-  const YamlMap runway = gear.map("runway");
-  p.runway.elevation_m = runway.get<double>("elevation_m");
-  p.runway.roughness_amplitude_m = runway.get_or<double>("roughness_amplitude_m", 0.0);
-  if (p.runway.roughness_amplitude_m < 0.0 || p.runway.roughness_amplitude_m > 0.5) {
-    runway.fail("roughness_amplitude_m", "must lie in [0, 0.5]");
+  if (const auto runway = gear.optional_map("runway")) {
+    p.runway.roughness_amplitude_m = runway->get_or<double>("roughness_amplitude_m", 0.0);
+    if (p.runway.roughness_amplitude_m < 0.0 || p.runway.roughness_amplitude_m > 0.5) {
+      runway->fail("roughness_amplitude_m", "must lie in [0, 0.5]");
+    }
+    if (runway->has("roughness_wavelength_m")) {
+      p.runway.roughness_wavelength_m = runway->positive("roughness_wavelength_m");
+    }
+    runway->finish();
   }
-  if (runway.has("roughness_wavelength_m")) {
-    p.runway.roughness_wavelength_m = runway.positive("roughness_wavelength_m");
-  }
-  runway.finish();
   const YamlList contacts = gear.list("contacts");
   if (contacts.size() < 3) gear.fail("contacts", "needs at least three contact points");
   for (std::size_t i = 0; i < contacts.size(); ++i) {

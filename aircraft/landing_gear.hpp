@@ -1,7 +1,7 @@
 // Landing gear and runway: each contact point is a spring-damper normal to a flat runway
 // with rolling, braking and side friction.
 //
-//   penetration d = -(h_cg - r_n,z - roughness),  r_n = R_nb (p - cg)
+//   penetration d = -(h_agl - r_n,z - roughness),  r_n = R_nb (p - cg), h_agl of the CG
 //   N = max(0, k d + c d_dot)                    (no pull: the tyre never sticks)
 //   F_roll = -mu_x N s(v_roll / v_s),  mu_x = mu_roll + brake (mu_brake - mu_roll)
 //   F_side = -mu_side N s(v_side / v_s),  s(x) = x / sqrt(1 + x^2)
@@ -38,8 +38,9 @@ struct ContactPoint {
   BrakeGroup brake = BrakeGroup::none;
 };
 
+// The runway's elevation is the environment's ground elevation (FlightCondition's
+// height_agl_m is measured from it); the data give only its surface profile.
 struct RunwayParams {
-  double elevation_m = 0.0;
   double roughness_amplitude_m = 0.0;
   double roughness_wavelength_m = 10.0;
 };
@@ -66,8 +67,8 @@ double contact_height_m(const GearParams& p, const ContactPoint& c, const Flight
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
                        const Eigen::Vector3d& cg_m, double rolled_distance_m);
 
-// Reads `gear: {slip_speed_mps, runway: {elevation_m, [roughness_amplitude_m,
-// roughness_wavelength_m]}, contacts: [...]}`; at least three contact points.
+// Reads `gear: {slip_speed_mps, [runway: {roughness_amplitude_m, roughness_wavelength_m}],
+// contacts: [...]}`; at least three contact points.
 GearParams read_gear_params(const YamlMap& gear);
 
 }  // namespace aw::aircraft

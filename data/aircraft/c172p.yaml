@@ -24,9 +24,11 @@ mass:
     ixx_kgm2: 2065.441   # 1523.4 slug ft^2
     iyy_kgm2: 1875.586   # 1383.4
     izz_kgm2: 3422.867   # 2524.6
-    ixz_kgm2: 22.027   # 16.25, product integral of x z dm
-    # The off-centre pilot also gives x y and y z products of -5.17 and
-    # -10.86 kg m^2 (body axes); they are below 1 % of the diagonal and omitted.
+    ixz_kgm2: 22.027   # 16.25 slug ft^2; products are integrals (x z dm), body axes
+    # The off-centre pilot gives x y and y z products too; they change sign from JSBSim's
+    # structural frame, whose x and z point the other way.
+    ixy_kgm2: -5.168   # -3.81
+    iyz_kgm2: -10.861   # -8.01
 pilot_head_m: [-0.93980, 0.00000, -1.21920]   # JSBSim EYEPOINT (37, 0, 48) in
 reference:
   wing_area_m2: 16.165129   # 174 ft^2
@@ -270,8 +272,6 @@ propulsion:
         power_coefficient: [0.066, 0.07, 0.07, 0.066, 0.06, 0.053, 0.0501, 0.0469, 0.0426, 0.036, 0.0282, 0.0191, 0.0155, 0.0191, 0.0282, 0.036, 0.0426, 0.0469, 0.0501, 0.0516, 0.0525, 0.0525, 0.0522, 0.0511, 0.0504, 0.0493]
 gear:
   slip_speed_mps: 0.02
-  runway:
-    elevation_m: 0.0
   # JSBSim contacts: spring lbf/ft x 14.5939 -> N/m, damping lbf s/ft x 14.5939 -> N s/m.
   # BOGEY friction: static 0.8 (braking and side), rolling 0.02; STRUCTURE 0.2.
   contacts:

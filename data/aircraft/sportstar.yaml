@@ -231,8 +231,6 @@ propulsion:
         power_coefficient: [0.099, 0.105, 0.105, 0.099, 0.09, 0.0795, 0.07515, 0.07035, 0.0639, 0.054, 0.0423, 0.02865, 0.02325, 0.02865, 0.0423, 0.054, 0.0639, 0.07035, 0.07515, 0.0774, 0.07875, 0.07875, 0.0783, 0.07665, 0.0756, 0.07395]
 gear:
   slip_speed_mps: 0.02
-  runway:
-    elevation_m: 0.0
   # Static deflection about 5 cm; damping ratio about 0.5 on each wheel's share of the mass.
   contacts:
     - {name: nose, position_m: [1.00, 0.0, 1.05], spring_npm: 27000.0, damping_nspm: 1930.0,

@@ -144,17 +144,17 @@ TEST_CASE("a rough runway lifts and lowers the contact along the rolled distance
 }
 
 TEST_CASE("bad gear data names file, line and key") {
-  const std::string head = "slip_speed_mps: 0.05\nrunway: {elevation_m: 0}\ncontacts:\n";
+  const std::string head = "slip_speed_mps: 0.05\ncontacts:\n";
   const std::string point =
       "  - {name: a, position_m: [0, 0, 1], spring_npm: 1000, damping_nspm: 10, "
       "rolling_friction: 0.02, braking_friction: 0.8, side_friction: 0.8, max_steer_deg: 0, "
       "brake: none}\n";
   CHECK_THROWS_WITH_AS(read_gear_params(aw::YamlMap::load_string(head + point + point, "g.yaml")),
-                       doctest::Contains("g.yaml:3: contacts: needs at least three"),
+                       doctest::Contains("g.yaml:2: contacts: needs at least three"),
                        aw::YamlError);
   std::string bad = point;
   bad.replace(bad.find("brake: none"), 11, "brake: both");
   CHECK_THROWS_WITH_AS(
       read_gear_params(aw::YamlMap::load_string(head + point + point + bad, "g.yaml")),
-      doctest::Contains("g.yaml:6: contacts[2].brake: must be none, left or right"), aw::YamlError);
+      doctest::Contains("g.yaml:5: contacts[2].brake: must be none, left or right"), aw::YamlError);
 }
