@@ -29,6 +29,8 @@ mass:
     # structural frame, whose x and z point the other way.
     ixy_kgm2: -5.168   # -3.81
     iyz_kgm2: -10.861   # -8.01
+# The gear's springs and friction make the equations stiff on the ground: BDF with Newton.
+integrator: {method: bdf, rtol: 1.0e-6, atol: 1.0e-6}
 pilot_head_m: [-0.93980, 0.00000, -1.21920]   # JSBSim EYEPOINT (37, 0, 48) in
 reference:
   wing_area_m2: 16.165129   # 174 ft^2
@@ -271,7 +273,7 @@ propulsion:
         thrust_coefficient: [0.073, 0.073, 0.072, 0.071, 0.069, 0.066, 0.062, 0.055, 0.045, 0.034, 0.024, 0.013, -0.006, -0.013, -0.024, -0.034, -0.045, -0.055, -0.062, -0.066, -0.069, -0.071, -0.072, -0.073, -0.073, -0.073]
         power_coefficient: [0.066, 0.07, 0.07, 0.066, 0.06, 0.053, 0.0501, 0.0469, 0.0426, 0.036, 0.0282, 0.0191, 0.0155, 0.0191, 0.0282, 0.036, 0.0426, 0.0469, 0.0501, 0.0516, 0.0525, 0.0525, 0.0522, 0.0511, 0.0504, 0.0493]
 gear:
-  slip_speed_mps: 0.02
+  slip_speed_mps: 0.002
   # JSBSim contacts: spring lbf/ft x 14.5939 -> N/m, damping lbf s/ft x 14.5939 -> N s/m.
   # BOGEY friction: static 0.8 (braking and side), rolling 0.02; STRUCTURE 0.2.
   contacts:

@@ -3,5 +3,5 @@ aw_add_test_suite(aircraft
           test_attitude.cpp test_atmosphere.cpp
           test_aircraft_params.cpp test_turbulence.cpp test_simulation.cpp
           test_tables.cpp test_aerodynamics.cpp test_airframe.cpp test_propulsion.cpp
-          test_controls.cpp test_landing_gear.cpp
+          test_controls.cpp test_landing_gear.cpp test_flight.cpp
   DEPS aeroworks::aircraft)
