@@ -2,13 +2,22 @@
 // forces): the C172P in cruise (wind-axis build-up with ground-effect tables, piston engine
 // and propeller, gear above the runway), the C172P rolling on its gear, and the F-16 in
 // level flight (2-D textbook tables, jet power lag). Run from the repository root.
+//
+// BM_C172P_cruise_3600s flies the C172P for 3600 simulated seconds with outputs at 40 Hz
+// (advance_to, then state(), as the frame loop does) from a longitudinal trim at 55 m/s,
+// 1500 m; counters: x_real_time (simulated seconds per wall second), steps and
+// right-hand-side evaluations per simulated second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include <Eigen/LU>
+
 #include "aircraft/airframe.hpp"
+#include "aircraft/atmosphere.hpp"
+#include "aircraft/simulation.hpp"
 #include "common/units.hpp"
 
 namespace {
@@ -70,6 +79,101 @@ void BM_F16_level(benchmark::State& state) {
   run(state, a, cruise(500.0 * aw::units::ft, 2.14 * aw::units::deg, 0.0), u);
 }
 BENCHMARK(BM_F16_level);
+
+// Longitudinal trim of level flight at speed v and altitude h (theta = alpha): Newton on
+// (alpha, elevator, throttle) for zero X, Z force and pitching moment with finite-
+// difference Jacobians.
+struct LevelTrim {
+  double alpha_rad = 0.03;
+  ControlInputs controls;
+};
+
+LevelTrim trim_level(const Aircraft& aircraft, double v_mps, double h_m) {
+  const ForceModel& f = *aircraft.forces;
+  const double weight_n = aircraft.params.mass.mass_kg * aw::units::g0;
+  LevelTrim t;
+  t.controls.throttle = 0.6;
+  auto residual = [&](const Eigen::Vector3d& z) {
+    FlightCondition fc;
+    fc.altitude_m = fc.height_agl_m = h_m;
+    fc.air = air_state(aircraft.params.atmosphere, h_m);
+    fc.v_air_b_mps = v_mps * Eigen::Vector3d(std::cos(z[0]), 0.0, std::sin(z[0]));
+    ControlInputs u;
+    u.elevator = z[1];
+    u.throttle = z[2];
+    std::vector<double> x(f.state_size()), xdot(f.state_size());
+    f.initial_state_at(fc, u, x);
+    const Wrench w = f.evaluate(fc, u, x, xdot);
+    return Eigen::Vector3d(w.force_b_n.x() - weight_n * std::sin(z[0]),
+                           w.force_b_n.z() + weight_n * std::cos(z[0]), w.moment_b_nm.y());
+  };
+  Eigen::Vector3d z(t.alpha_rad, 0.0, t.controls.throttle);
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    const Eigen::Vector3d r = residual(z);
+    Eigen::Matrix3d j;
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d dz = z;
+      dz[k] += 1e-6;
+      j.col(k) = (residual(dz) - r) / 1e-6;
+    }
+    z -= j.lu().solve(r);
+  }
+  t.alpha_rad = z[0];
+  t.controls.elevator = z[1];
+  t.controls.throttle = z[2];
+  return t;
+}
+
+void cruise_3600s(benchmark::State& state, IntegratorParams integrator) {
+  Aircraft c172 = load_aircraft("data/aircraft/c172p.yaml");
+  c172.params.integrator = integrator;
+  const double v = 55.0;
+  const double h = 1500.0;
+  const LevelTrim trim = trim_level(c172, v, h);
+  InitialCondition ic;
+  ic.position.alt_m = h;
+  ic.velocity_axes = InitialCondition::VelocityAxes::body;
+  ic.velocity_mps = v * Eigen::Vector3d(std::cos(trim.alpha_rad), 0.0, std::sin(trim.alpha_rad));
+  ic.omega_b_radps = Eigen::Vector3d::Zero();
+  ic.attitude.pitch_rad = trim.alpha_rad;
+  constexpr double frame_s = 1.0 / 40.0;
+  constexpr int frames = 40 * 3600;
+  double simulated_s = 0.0;
+  long steps = 0;
+  long rhs = 0;
+  double final_alt_m = 0.0;
+  for (auto _ : state) {
+    Simulation sim(c172.params, c172.forces, ic, {}, trim.controls);
+    for (int k = 1; k <= frames; ++k) {
+      sim.advance_to(k * frame_s, trim.controls);
+      benchmark::DoNotOptimize(sim.state());
+    }
+    simulated_s += sim.time_s();
+    steps += sim.stats().steps;
+    rhs += sim.stats().rhs_evaluations;
+    final_alt_m = sim.state().position.alt_m;
+  }
+  state.counters["x_real_time"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+  state.counters["steps_per_sim_s"] = static_cast<double>(steps) / simulated_s;
+  state.counters["rhs_per_sim_s"] = static_cast<double>(rhs) / simulated_s;
+  state.counters["alpha_trim_deg"] = aw::units::to_deg(trim.alpha_rad);
+  state.counters["throttle_trim"] = trim.controls.throttle;
+  state.counters["alt_after_3600s_m"] = final_alt_m;
+}
+// With the integrator of the data file (BDF, 1e-6: what the gear needs on the ground) and
+// with Adams at the same tolerances (enough in the air).
+void BM_C172P_cruise_3600s(benchmark::State& state) {
+  cruise_3600s(state, load_aircraft("data/aircraft/c172p.yaml").params.integrator);
+}
+BENCHMARK(BM_C172P_cruise_3600s)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_C172P_cruise_3600s_adams(benchmark::State& state) {
+  IntegratorParams adams;
+  adams.method = IntegrationMethod::adams;
+  adams.rtol = adams.atol = 1e-6;
+  cruise_3600s(state, adams);
+}
+BENCHMARK(BM_C172P_cruise_3600s_adams)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 
