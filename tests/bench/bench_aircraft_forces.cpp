@@ -4,7 +4,7 @@
 // level flight (2-D textbook tables, jet power lag). Run from the repository root.
 //
 // BM_C172P_cruise_3600s flies the C172P for 3600 simulated seconds with outputs at 40 Hz
-// (advance_to, then state(), as the frame loop does) from a longitudinal trim at 55 m/s,
+// (advance_to, then state(), as the frame loop does) from a wings-level trim at 55 m/s,
 // 1500 m; counters: x_real_time (simulated seconds per wall second), steps and
 // right-hand-side evaluations per simulated second.
 #include <benchmark/benchmark.h>
@@ -80,47 +80,56 @@ void BM_F16_level(benchmark::State& state) {
 }
 BENCHMARK(BM_F16_level);
 
-// Longitudinal trim of level flight at speed v and altitude h (theta = alpha): Newton on
-// (alpha, elevator, throttle) for zero X, Z force and pitching moment with finite-
-// difference Jacobians.
+// Trim of wings-level flight at speed v and altitude h (theta = alpha, zero sideslip):
+// Newton on (alpha, elevator, throttle, aileron, rudder) for zero X and Z force and zero
+// moments (the propeller's torque needs some aileron and rudder), with finite-difference
+// Jacobians. The small side force the rudder leaves is not trimmed.
 struct LevelTrim {
   double alpha_rad = 0.03;
   ControlInputs controls;
 };
 
 LevelTrim trim_level(const Aircraft& aircraft, double v_mps, double h_m) {
+  using Vector5 = Eigen::Matrix<double, 5, 1>;
   const ForceModel& f = *aircraft.forces;
   const double weight_n = aircraft.params.mass.mass_kg * aw::units::g0;
-  LevelTrim t;
-  t.controls.throttle = 0.6;
-  auto residual = [&](const Eigen::Vector3d& z) {
+  auto controls_of = [](const Vector5& z) {
+    ControlInputs u;
+    u.elevator = z[1];
+    u.throttle = z[2];
+    u.aileron = z[3];
+    u.rudder = z[4];
+    return u;
+  };
+  auto residual = [&](const Vector5& z) {
     FlightCondition fc;
     fc.altitude_m = fc.height_agl_m = h_m;
     fc.air = air_state(aircraft.params.atmosphere, h_m);
     fc.v_air_b_mps = v_mps * Eigen::Vector3d(std::cos(z[0]), 0.0, std::sin(z[0]));
-    ControlInputs u;
-    u.elevator = z[1];
-    u.throttle = z[2];
+    const ControlInputs u = controls_of(z);
     std::vector<double> x(f.state_size()), xdot(f.state_size());
     f.initial_state_at(fc, u, x);
     const Wrench w = f.evaluate(fc, u, x, xdot);
-    return Eigen::Vector3d(w.force_b_n.x() - weight_n * std::sin(z[0]),
-                           w.force_b_n.z() + weight_n * std::cos(z[0]), w.moment_b_nm.y());
+    Vector5 r;
+    r << w.force_b_n.x() - weight_n * std::sin(z[0]), w.force_b_n.z() + weight_n * std::cos(z[0]),
+        w.moment_b_nm.y(), w.moment_b_nm.x(), w.moment_b_nm.z();
+    return r;
   };
-  Eigen::Vector3d z(t.alpha_rad, 0.0, t.controls.throttle);
+  Vector5 z;
+  z << 0.03, 0.0, 0.6, 0.0, 0.0;
   for (int iteration = 0; iteration < 20; ++iteration) {
-    const Eigen::Vector3d r = residual(z);
-    Eigen::Matrix3d j;
-    for (int k = 0; k < 3; ++k) {
-      Eigen::Vector3d dz = z;
+    const Vector5 r = residual(z);
+    Eigen::Matrix<double, 5, 5> j;
+    for (int k = 0; k < 5; ++k) {
+      Vector5 dz = z;
       dz[k] += 1e-6;
       j.col(k) = (residual(dz) - r) / 1e-6;
     }
     z -= j.lu().solve(r);
   }
+  LevelTrim t;
   t.alpha_rad = z[0];
-  t.controls.elevator = z[1];
-  t.controls.throttle = z[2];
+  t.controls = controls_of(z);
   return t;
 }
 
@@ -158,6 +167,7 @@ void cruise_3600s(benchmark::State& state, IntegratorParams integrator) {
   state.counters["rhs_per_sim_s"] = static_cast<double>(rhs) / simulated_s;
   state.counters["alpha_trim_deg"] = aw::units::to_deg(trim.alpha_rad);
   state.counters["throttle_trim"] = trim.controls.throttle;
+  state.counters["aileron_trim"] = trim.controls.aileron;
   state.counters["alt_after_3600s_m"] = final_alt_m;
 }
 // With the integrator of the data file (BDF, 1e-6: what the gear needs on the ground) and
