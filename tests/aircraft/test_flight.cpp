@@ -196,3 +196,37 @@ TEST_CASE("an engine-off glide at best L/D has the glide ratio of the SportStar'
   CHECK(lift_to_drag == doctest::Approx(polar).epsilon(1e-3));
   CHECK(alpha_deg == doctest::Approx(alpha_best_deg).epsilon(0.02));
 }
+
+TEST_CASE("the C172P touches down at 1 m/s sink without a numerical bounce") {
+  Aircraft c172 = load("c172p");
+  c172.params.earth.model = EarthModel::flat;
+  c172.params.earth.gravity_mps2 = units::g0;
+  const auto& af = dynamic_cast<const Airframe&>(*c172.forces);
+  // Wheels 0.2 m above the runway, level, 25 m/s forward (flaps 30, idle: the wing still
+  // carries part of the weight) and sinking at 1 m/s.
+  InitialCondition ic = on_ground(touching_height(af.params()) + 0.2);
+  ic.velocity_mps = Eigen::Vector3d(25.0, 0.0, 1.0);
+  ControlInputs u;
+  u.flaps_deg = 30.0;
+  Simulation sim(c172.params, c172.forces, ic, {}, u);
+  const double start_alt = sim.state().position.alt_m;
+  double highest_after_contact = -1e9;
+  bool touched = false;
+  for (double t = 0.0; t < 10.0; t += frame_s) {
+    sim.advance_to(t + frame_s, u);
+    const AircraftState st = sim.state();
+    touched = touched || st.position.alt_m < touching_height(af.params());
+    if (touched) highest_after_contact = std::max(highest_after_contact, st.position.alt_m);
+  }
+  const auto stats = sim.stats();
+  std::printf(
+      "C172P touchdown: highest CG after contact %.3f m (start %.3f m), %ld steps, "
+      "%ld RHS, %ld root returns in 10 s\n",
+      highest_after_contact, start_alt, stats.steps, stats.rhs_evaluations, stats.root_returns);
+  CHECK(touched);
+  CHECK(!sim.state().ground_impact);
+  // Energy only leaves through the dampers and friction: never back up to the start.
+  CHECK(highest_after_contact < touching_height(af.params()) + 0.05);
+  CHECK(std::abs(sim.state().v_ned_mps.z()) < 0.05);
+  CHECK(stats.steps < 20000);
+}
