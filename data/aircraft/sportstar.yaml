@@ -47,6 +47,8 @@ mass:
     iyy_kgm2: 613.0
     izz_kgm2: 1231.0
     ixz_kgm2: 0.0
+# The gear's springs and friction make the equations stiff on the ground: BDF with Newton.
+integrator: {method: bdf, rtol: 1.0e-6, atol: 1.0e-6}
 pilot_head_m: [-0.30, -0.30, -0.75]   # left seat, about at the CG, 0.75 m above it
 reference:
   wing_area_m2: 10.578
@@ -230,7 +232,7 @@ propulsion:
         thrust_coefficient: [0.1095, 0.1095, 0.108, 0.1065, 0.1035, 0.099, 0.093, 0.0825, 0.0675, 0.051, 0.036, 0.0195, -0.009, -0.0195, -0.036, -0.051, -0.0675, -0.0825, -0.093, -0.099, -0.1035, -0.1065, -0.108, -0.1095, -0.1095, -0.1095]
         power_coefficient: [0.099, 0.105, 0.105, 0.099, 0.09, 0.0795, 0.07515, 0.07035, 0.0639, 0.054, 0.0423, 0.02865, 0.02325, 0.02865, 0.0423, 0.054, 0.0639, 0.07035, 0.07515, 0.0774, 0.07875, 0.07875, 0.0783, 0.07665, 0.0756, 0.07395]
 gear:
-  slip_speed_mps: 0.02
+  slip_speed_mps: 0.002
   # Static deflection about 5 cm; damping ratio about 0.5 on each wheel's share of the mass.
   contacts:
     - {name: nose, position_m: [1.00, 0.0, 1.05], spring_npm: 27000.0, damping_nspm: 1930.0,

@@ -40,27 +40,30 @@ InitialCondition on_ground(double h_m) {
 
 }  // namespace
 
-TEST_CASE("the C172P stands still on its brakes: specific force -g, no creep over 60 s") {
-  Aircraft c172 = load("c172p");
-  // A flat Earth, so that 'at rest' is inertial rest and the accelerometer reads -g.
-  c172.params.earth.model = EarthModel::flat;
-  c172.params.earth.gravity_mps2 = units::g0;
-  const auto& af = dynamic_cast<const Airframe&>(*c172.forces);
-  ControlInputs u;
-  u.brake_left = u.brake_right = 1.0;
-  Simulation sim(c172.params, c172.forces, on_ground(touching_height(af.params())), {}, u);
-  double t = 0.0;
-  for (; t < 10.0; t += frame_s) sim.advance_to(t + frame_s, u);
-  const AircraftState settled = sim.state();
-  for (; t < 70.0; t += frame_s) sim.advance_to(t + frame_s, u);
-  const AircraftState later = sim.state();
-  const Eigen::Vector3d g_b = later.q_nb.conjugate() * Eigen::Vector3d(0.0, 0.0, -units::g0);
-  std::printf("C172P at rest: pitch %.4f deg, f_cg (%.2e, %.2e, %.6f), creep %.3e m in 60 s\n",
-              units::to_deg(later.euler.pitch_rad), later.f_cg_b_mps2.x(), later.f_cg_b_mps2.y(),
-              later.f_cg_b_mps2.z(), (later.position_ned_m - settled.position_ned_m).norm());
-  CHECK((later.f_cg_b_mps2 - g_b).norm() < 1e-3);
-  CHECK((later.position_ned_m - settled.position_ned_m).norm() < 0.01);
-  CHECK(!later.ground_impact);
+TEST_CASE("the C172P and the SportStar stand still on their brakes: -g, no creep in 60 s") {
+  for (const char* name : {"c172p", "sportstar"}) {
+    CAPTURE(name);
+    Aircraft c172 = load(name);
+    // A flat Earth, so that 'at rest' is inertial rest and the accelerometer reads -g.
+    c172.params.earth.model = EarthModel::flat;
+    c172.params.earth.gravity_mps2 = units::g0;
+    const auto& af = dynamic_cast<const Airframe&>(*c172.forces);
+    ControlInputs u;
+    u.brake_left = u.brake_right = 1.0;
+    Simulation sim(c172.params, c172.forces, on_ground(touching_height(af.params())), {}, u);
+    double t = 0.0;
+    for (; t < 10.0; t += frame_s) sim.advance_to(t + frame_s, u);
+    const AircraftState settled = sim.state();
+    for (; t < 70.0; t += frame_s) sim.advance_to(t + frame_s, u);
+    const AircraftState later = sim.state();
+    const Eigen::Vector3d g_b = later.q_nb.conjugate() * Eigen::Vector3d(0.0, 0.0, -units::g0);
+    std::printf("%s at rest: pitch %.4f deg, f_cg (%.2e, %.2e, %.6f), creep %.3e m in 60 s\n", name,
+                units::to_deg(later.euler.pitch_rad), later.f_cg_b_mps2.x(), later.f_cg_b_mps2.y(),
+                later.f_cg_b_mps2.z(), (later.position_ned_m - settled.position_ned_m).norm());
+    CHECK((later.f_cg_b_mps2 - g_b).norm() < 1e-3);
+    CHECK((later.position_ned_m - settled.position_ned_m).norm() < 0.01);
+    CHECK(!later.ground_impact);
+  }
 }
 
 // Not yet met: the model rolls about 380-400 m (flaps 0 or 10), 15-20 % beyond the range;
