@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <sstream>
 
+#include "aircraft/airframe.hpp"
+
 namespace aw::aircraft {
 
 Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, double ixz,
@@ -123,6 +125,10 @@ Aircraft load_aircraft(const std::filesystem::path& file) {
   const YamlMap root = YamlMap::load_file(file);
   Aircraft aircraft;
   aircraft.params = read_aircraft_params(root);
+  // A file with aerodynamics describes a whole aircraft; without, a bare rigid body.
+  if (root.has("aerodynamics")) {
+    aircraft.forces = read_force_model(root, aircraft.params.mass.cg_ref_m);
+  }
   root.finish();
   return aircraft;
 }

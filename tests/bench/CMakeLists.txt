@@ -16,3 +16,4 @@ aw_add_benchmark(bench_aircraft_core SOURCES bench_aircraft_core.cpp DEPS aerowo
 target_compile_definitions(bench_aircraft_core PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 aw_add_benchmark(bench_platform SOURCES bench_platform.cpp DEPS aeroworks::platform)
 target_compile_definitions(bench_platform PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+aw_add_benchmark(bench_aircraft_forces SOURCES bench_aircraft_forces.cpp DEPS aeroworks::aircraft)
