@@ -5,6 +5,8 @@
 #include <Eigen/Eigenvalues>
 #include <sstream>
 
+#include "aircraft/airframe.hpp"
+
 namespace aw::aircraft {
 
 Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, double ixz,

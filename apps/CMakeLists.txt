@@ -10,6 +10,7 @@ aw_add_library(app
 # The aeroworks executable: one source file per subcommand, registered in main.cpp.
 add_executable(aeroworks main.cpp)
 target_sources(aeroworks PRIVATE trim_command.cpp)
+target_sources(aeroworks PRIVATE ik_command.cpp)
 target_sources(aeroworks PRIVATE monitor_command.cpp)  # the DDS reference display
 target_link_libraries(aeroworks PRIVATE aeroworks::app CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 namespace aw::apps {
 
 void register_trim_command(CLI::App& app, int& exit_code);  // trim_command.cpp
+void register_ik_command(CLI::App& app, int& exit_code);    // ik_command.cpp
 // aeroworks monitor, the reference cockpit display: exit status 3 when nothing was heard.
 void register_monitor_command(CLI::App& app, int& exit_code);  // monitor_command.cpp
 
