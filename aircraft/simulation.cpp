@@ -241,6 +241,19 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls) {
   t_ = t_s;
 }
 
+void Simulation::set_environment(const EnvironmentSettings& environment) {
+  const bool new_turbulence = environment.turbulence.intensity != settings_.turbulence.intensity ||
+                              environment.turbulence.seed != settings_.turbulence.seed;
+  settings_ = environment;
+  if (new_turbulence) {
+    turbulence_ = DrydenTurbulence(environment.turbulence);
+    env_.gust_b_mps.setZero();
+  }
+  env_.wind_ned_mps = environment.wind_ned_mps;
+  env_.ground_elevation_m = environment.ground_elevation_m;
+  restart();
+}
+
 std::span<const double> Simulation::model_state() const {
   return span_of(y_.get()).subspan(rigid_body_state_size);
 }

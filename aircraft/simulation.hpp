@@ -88,6 +88,10 @@ class Simulation {
   // Replace the state (trim result, scenario start); restarts the integrator.
   void set_state(double t_s, const RigidBodyState& state, std::span<const double> model_x = {});
   void set_initial_condition(const InitialCondition& initial, double t_s = 0.0);
+  // Changes the wind, the turbulence level or the ground between frames (scenario
+  // events); restarts the integrator, as any discontinuity in the inputs does. A new
+  // turbulence level or seed restarts the forming filters.
+  void set_environment(const EnvironmentSettings& environment);
   // The state an initial condition describes, in this aircraft's Earth model.
   RigidBodyState state_from(const InitialCondition& initial) const;
 

@@ -128,12 +128,10 @@ InitialCondition initial_condition(const TrimTarget& t, const Candidate& c) {
   return ic;
 }
 
-Environment trim_environment(const TrimTarget& t, const Aircraft& aircraft) {
+Environment trim_environment(const TrimTarget& t) {
   Environment env;
   env.flat_origin = {t.lat_rad, t.lon_rad, 0.0};
-  if (const auto* a = dynamic_cast<const Airframe*>(aircraft.forces.get())) {
-    env.ground_elevation_m = a->runway_elevation_m();
-  }
+  env.ground_elevation_m = t.ground_elevation_m;
   return env;
 }
 
@@ -312,7 +310,7 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
   if (!(target.airspeed_mps > 0.0) && target.kind != TrimKind::ground) {
     throw std::invalid_argument("trim: airspeed must be positive");
   }
-  const Environment env = trim_environment(target, aircraft);
+  const Environment env = trim_environment(target);
   const Formulation f = formulate(target);
   Candidate base = first_guess(aircraft, env, target);
   if (guess && guess->converged) {
@@ -372,7 +370,7 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
 }
 
 LinearModel linearise(const Aircraft& aircraft, const TrimTarget& target, const TrimResult& t) {
-  const Environment env = trim_environment(target, aircraft);
+  const Environment env = trim_environment(target);
   const RigidBodyState& s0 = t.state;
   const Eigen::Matrix3d r_nb0 = rotation_from_euler(t.initial.attitude);
   const Eigen::Matrix3d r_en = aircraft.params.earth.model == EarthModel::flat

@@ -42,6 +42,7 @@ struct TrimTarget {
   double beta_rad = 0.0;           // sideslip
   std::optional<double> throttle;  // fixed throttle: gamma is solved
   double flaps_deg = 0.0;
+  double ground_elevation_m = 0.0;  // the ground below (ground trims stand on it)
 };
 
 struct TrimResult {
