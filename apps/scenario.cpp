@@ -120,6 +120,7 @@ InitialCondition read_initial(const YamlMap& m) {
   } else {
     m.fail("trim", "must be none, level or ground (got '" + trim + "')");
   }
+  ic.ground_elevation_m = m.get_optional<double>("ground_elevation_m");
   if (auto c = m.optional_map("controls")) ic.controls = read_controls(*c);
   m.finish();
   return ic;

@@ -74,6 +74,9 @@ struct InitialCondition {
   std::optional<double> airspeed_mps;
   std::array<double, 3> body_rates_dps{0.0, 0.0, 0.0};
   InitialTrim trim = InitialTrim::none;
+  // Height of the ground (runway) above the ellipsoid; default: alt_m for a ground start,
+  // else 0.
+  std::optional<double> ground_elevation_m;
   aircraft::ControlInputs controls;  // controls at t = 0, before any input
 };
 
