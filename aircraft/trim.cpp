@@ -280,8 +280,20 @@ Candidate first_guess(const Aircraft& aircraft, const Environment& env, const Tr
   if (t.kind == TrimKind::ground) {
     c.controls.throttle = t.throttle.value_or(0.0);
     c.controls.brake_left = c.controls.brake_right = 1.0;
-    c.altitude = env.ground_elevation_m + 2.0;
+    // Level, wheels on the ground, springs compressed by the weight shared out evenly.
     c.theta = 0.0;
+    c.alpha = 0.0;
+    c.altitude = env.ground_elevation_m + 1.0;
+    if (const auto* a = dynamic_cast<const Airframe*>(aircraft.forces.get());
+        a && a->params().gear) {
+      double lowest = -1e9, stiffness = 0.0;
+      for (const ContactPoint& p : a->params().gear->points) {
+        lowest = std::max(lowest, (p.position_m - aircraft.params.mass.cg_ref_m).z());
+        stiffness += p.spring_npm;
+      }
+      const double weight = aircraft.params.mass.mass_kg * units::g0;
+      c.altitude = env.ground_elevation_m + lowest - (stiffness > 0.0 ? weight / stiffness : 0.0);
+    }
     return c;
   }
   double cl_needed = 0.5;
@@ -352,11 +364,17 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
                              std::abs(c.controls.elevator) <= 1.0 + 1e-9 &&
                              std::abs(c.controls.aileron) <= 1.0 + 1e-9 &&
                              std::abs(c.controls.rudder) <= 1.0 + 1e-9;
-  r.converged = solved.converged && within_limits;
-  r.message = r.converged ? solved.message
-                          : explain_failure(
-                                aircraft, env, target, c,
-                                within_limits ? solved.message : "controls beyond their travel");
+  // Near the root the finite-difference Jacobian meets the model's rounding (gear contact,
+  // table kinks), and the line search may stall there: a residual this small is an
+  // equilibrium all the same (1e-6 of the scale is 1e-7 m/s^2).
+  const double accept = target.kind == TrimKind::ground ? 1e-5 : 1e-7;
+  r.converged = (solved.converged || solved.residual_norm <= accept) && within_limits;
+  r.message =
+      r.converged
+          ? (solved.converged ? solved.message
+                              : std::string("converged: residual below the acceptance level"))
+          : explain_failure(aircraft, env, target, c,
+                            within_limits ? solved.message : "controls beyond their travel");
   const Evaluated e = evaluate(aircraft, env, target, c);
   r.initial = e.ic;
   r.state = e.state;

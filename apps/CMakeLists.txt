@@ -3,12 +3,13 @@
 aw_add_library(app
   SOURCES
     scenario.cpp frame_pacer.cpp csv_log.cpp plots.cpp signals.cpp status_line.cpp
-    motion_supervisor.cpp
+    motion_supervisor.cpp simulator.cpp run_log.cpp
   DEPS aeroworks::aircraft aeroworks::cueing aeroworks::platform aeroworks::comms
        aeroworks::comms_dds fmt::fmt)
 
 # The aeroworks executable: one source file per subcommand, registered in main.cpp.
 add_executable(aeroworks main.cpp)
+target_sources(aeroworks PRIVATE run_command.cpp)
 target_sources(aeroworks PRIVATE trim_command.cpp)
 target_sources(aeroworks PRIVATE ik_command.cpp)
 target_sources(aeroworks PRIVATE monitor_command.cpp)  # the DDS reference display

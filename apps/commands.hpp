@@ -8,6 +8,7 @@
 
 namespace aw::apps {
 
+void register_run_command(CLI::App& app, int& exit_code);   // run_command.cpp
 void register_trim_command(CLI::App& app, int& exit_code);  // trim_command.cpp
 void register_ik_command(CLI::App& app, int& exit_code);    // ik_command.cpp
 // aeroworks monitor, the reference cockpit display: exit status 3 when nothing was heard.

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", fmt::format("aeroworks {}", aw::version));
   app.require_subcommand(0, 1);
   int exit_code = 0;
+  aw::apps::register_run_command(app, exit_code);
   aw::apps::register_trim_command(app, exit_code);
   aw::apps::register_ik_command(app, exit_code);
   aw::apps::register_monitor_command(app, exit_code);

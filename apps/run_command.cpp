@@ -1,0 +1,337 @@
+// aeroworks run: the real-time simulator. Loads a scenario, engages the platform, runs the
+// frame chain of apps/simulator.hpp at the scenario's rate (paced to absolute deadlines,
+// or as fast as possible with --fast), drives the Maestro with --serial, writes log.csv,
+// plots and summary.json in --out, parks the platform at the end or on SIGINT/SIGTERM.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/commands.hpp"
+#include "apps/csv_log.hpp"
+#include "apps/frame_pacer.hpp"
+#include "apps/plots.hpp"
+#include "apps/run_log.hpp"
+#include "apps/signals.hpp"
+#include "apps/simulator.hpp"
+#include "apps/status_line.hpp"
+#include "aw/version.hpp"
+#include "common/units.hpp"
+#include "comms/maestro_link.hpp"
+#include "comms/serial_port.hpp"
+
+namespace aw::apps {
+namespace {
+
+struct RunOptions {
+  std::string scenario = std::string(aw::data_dir) + "/scenarios/takeoff.yaml";
+  std::string aircraft, washout, platform;
+  std::optional<double> duration_s, rate_hz;
+  bool fast = false, quiet = false;
+  std::string out_dir;
+  std::string serial;
+};
+
+// An `expect` limit of the scenario, checked on every logged row.
+struct ExpectCheck {
+  Expectation limit;
+  std::size_t column = 0;
+  std::optional<std::string> violation;
+};
+
+std::optional<std::string> check(const ExpectCheck& c, double t_s, double v) {
+  const Expectation& x = c.limit;
+  if (t_s < x.after_s) return std::nullopt;
+  const auto fail = [&](const char* what, double bound) {
+    return fmt::format("{} = {:.6g} at t = {:.3f} s {} {:.6g} (expect, line {})", x.column, v, t_s,
+                       what, bound, x.line);
+  };
+  if (!std::isfinite(v)) return fail("is not finite; bound", 0.0);
+  if (x.min && v < *x.min) return fail("is below", *x.min);
+  if (x.max && v > *x.max) return fail("is above", *x.max);
+  if (x.max_abs && std::abs(v) > *x.max_abs) return fail("exceeds +/-", *x.max_abs);
+  return std::nullopt;
+}
+
+ComState com_of(const comms::SerialPort* port) {
+  if (port == nullptr) return ComState::off;
+  switch (port->state()) {
+    case comms::LinkState::connected: return ComState::connected;
+    case comms::LinkState::disconnected: return ComState::disconnected;
+    case comms::LinkState::reconnecting: return ComState::reconnecting;
+  }
+  return ComState::off;
+}
+
+StatusView status_of(const FrameOutput& f, ComState com) {
+  StatusView v;
+  v.t_s = f.t_s;
+  v.alt_m = f.aircraft.position.alt_m;
+  v.airspeed_mps = f.aircraft.airspeed_mps;
+  v.roll_deg = units::to_deg(f.aircraft.euler.roll_rad);
+  v.pitch_deg = units::to_deg(f.aircraft.euler.pitch_rad);
+  v.heading_deg = units::to_deg(f.aircraft.euler.yaw_rad);
+  v.plat_x_m = f.platform_displacement_m.x();
+  v.plat_y_m = f.platform_displacement_m.y();
+  v.plat_z_m = f.platform_displacement_m.z();
+  v.plat_roll_deg = units::to_deg(f.command.pose.roll_rad);
+  v.plat_pitch_deg = units::to_deg(f.command.pose.pitch_rad);
+  v.plat_yaw_deg = units::to_deg(f.command.pose.yaw_rad);
+  v.com = com;
+  v.out_of_range = f.command.out_of_range;
+  v.paused = f.paused;
+  v.fault = f.fault;
+  return v;
+}
+
+nlohmann::json timing_json(const TimingSummary& s) {
+  return {{"p50_us", s.p50_s * 1e6},
+          {"p99_us", s.p99_s * 1e6},
+          {"max_us", s.max_s * 1e6},
+          {"mean_us", s.mean_s * 1e6},
+          {"samples", s.count}};
+}
+
+nlohmann::json scores_json(const cueing::CueScores& s) {
+  nlohmann::json j;
+  const char* f_names[3] = {"fx", "fy", "fz"};
+  const char* w_names[3] = {"p", "q", "r"};
+  for (int i = 0; i < 3; ++i) {
+    const auto& c = s.specific_force[static_cast<std::size_t>(i)];
+    j[f_names[i]] = {{"rms_error_mps2", c.rms_error},
+                     {"correlation", c.correlation},
+                     {"false_cues", c.false_cue_count},
+                     {"false_cue_s", c.false_cue_s}};
+    const auto& w = s.angular_rate[static_cast<std::size_t>(i)];
+    j[w_names[i]] = {{"rms_error_radps", w.rms_error},
+                     {"correlation", w.correlation},
+                     {"false_cues", w.false_cue_count},
+                     {"false_cue_s", w.false_cue_s}};
+  }
+  j["duration_s"] = s.duration_s;
+  return j;
+}
+
+int run(const RunOptions& o) {
+  Scenario scenario = load_scenario(o.scenario);
+  if (!o.aircraft.empty()) scenario.aircraft = o.aircraft;
+  if (!o.washout.empty()) scenario.washout = o.washout;
+  if (!o.platform.empty()) scenario.platform = o.platform;
+  if (o.duration_s) scenario.duration_s = *o.duration_s;
+  if (o.rate_hz) scenario.rate_hz = *o.rate_hz;
+  const std::filesystem::path out_dir =
+      o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.scenario).stem()
+                        : std::filesystem::path(o.out_dir);
+  std::filesystem::create_directories(out_dir);
+
+  // Everything that can be wrong in the files fails here, before the first frame.
+  Simulator sim(load_run_setup(scenario));
+  const Scenario& sc = sim.setup().scenario;
+  const double dt = sim.dt_s();
+
+  std::unique_ptr<comms::SerialPort> port;
+  std::unique_ptr<comms::MaestroLink> maestro;
+  if (!o.serial.empty()) {
+    if (sim.setup().geometry.type != platform::ActuatorType::rotary_servo) {
+      throw CLI::ValidationError("--serial", "the Maestro drives rotary servos; " +
+                                                 sc.platform.string() + " has linear actuators");
+    }
+    comms::SerialConfig config;
+    config.device = o.serial;
+    port = std::make_unique<comms::SerialPort>(config);
+    maestro = std::make_unique<comms::MaestroLink>(*port, comms::MaestroLinkConfig{});
+  }
+
+  CsvLog log(out_dir / "log.csv", run_log_columns());
+  std::vector<ExpectCheck> checks;
+  for (const Expectation& x : sc.expect) {
+    const auto& cols = run_log_columns();
+    const auto it = std::find(cols.begin(), cols.end(), x.column);
+    if (it == cols.end()) {
+      throw std::runtime_error(
+          fmt::format("{}:{}: expect: no log column '{}'", sc.file, x.line, x.column));
+    }
+    checks.push_back({x, static_cast<std::size_t>(it - cols.begin()), std::nullopt});
+  }
+
+  install_stop_handlers();
+  FramePacer pacer(sc.rate_hz);
+  pacer.set_fast(o.fast);
+  const bool terminal = !o.quiet && isatty(STDOUT_FILENO);
+  sim.engage();
+  for (const Event& e : events_between(sc, -1.0, 0.0)) sim.apply(e);
+
+  std::vector<double> row, compute_s;
+  std::string stop_reason = "end of scenario";
+  bool parking = false;
+  double max_speed = 0.0;
+  std::array<double, 6> lo{}, hi{};
+  std::uint64_t frames = 0, serial_sent = 0, serial_dropped = 0;
+  const double wall_start = monotonic_s();
+  double next_status = 0.0;
+  aircraft::ControlInputs controls = controls_at(sc, 0.0);
+
+  for (double t = 0.0;; t += dt) {
+    if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen)) {
+      stop_reason = stop_requested()    ? "stopped by signal"
+                    : sim.last().frozen ? sim.last().fault
+                                        : stop_reason;
+      sim.pause();  // the aircraft stops; the platform parks smoothly from where it is
+      sim.park();
+      parking = true;
+    }
+    if (parking && sim.parked()) break;
+    pacer.wait_next();
+    const double started = monotonic_s();
+    if (!parking) {
+      controls = controls_at(sc, t);
+      for (const Event& e : events_between(sc, t - dt, t)) sim.apply(e);
+    }
+    const FrameOutput& f = sim.frame(controls);
+    if (maestro) {
+      maestro->service();
+      std::vector<comms::maestro::Target> targets;
+      for (const std::uint16_t q : f.maestro_targets) {
+        if (const auto target = comms::maestro::Target::try_pulse_us(q / 4.0))
+          targets.push_back(*target);
+      }
+      const bool ok = targets.size() == f.maestro_targets.size();
+      // A target that cannot be encoded is never sent: the frame is dropped and counted.
+      if (ok && maestro->send_targets(targets) == comms::WriteResult::sent) {
+        ++serial_sent;
+      } else {
+        ++serial_dropped;
+      }
+    }
+    compute_s.push_back(monotonic_s() - started);
+    run_log_row(f, row);
+    log.row(row);
+    for (ExpectCheck& c : checks) {
+      if (!c.violation) c.violation = check(c, f.t_s, row[c.column]);
+    }
+    for (std::size_t i = 0; i < 6; ++i) {
+      max_speed = std::max(max_speed, std::abs(f.command.velocities[i]));
+      const double v = i < 3 ? f.platform_displacement_m[static_cast<Eigen::Index>(i)]
+                             : (i == 3   ? f.command.pose.roll_rad
+                                : i == 4 ? f.command.pose.pitch_rad
+                                         : f.command.pose.yaw_rad);
+      lo[i] = std::min(lo[i], v);
+      hi[i] = std::max(hi[i], v);
+    }
+    ++frames;
+    if (!o.quiet && f.t_s >= next_status) {
+      next_status = f.t_s + (o.fast ? 1.0 : 0.25);
+      const std::string line = o.fast ? format_progress(f.t_s, sc.duration_s)
+                                      : format_status(status_of(f, com_of(port.get())), terminal);
+      if (terminal) {
+        fmt::print("\r{}\x1b[K", line);
+      } else {
+        fmt::print("{}\n", line);
+      }
+      std::fflush(stdout);
+    }
+  }
+  log.flush();
+  const double wall_s = monotonic_s() - wall_start;
+  if (!o.quiet && terminal) fmt::print("\n");
+
+  // summary.json: what a reviewer of the run wants on one page.
+  nlohmann::json s;
+  s["aeroworks_version"] = aw::version;
+  s["scenario"] = sc.file;
+  s["aircraft"] = sc.aircraft.string();
+  s["washout"] = sc.washout.string();
+  s["platform"] = sc.platform.string();
+  s["rate_hz"] = sc.rate_hz;
+  s["duration_s"] = sc.duration_s;
+  s["simulated_s"] = sim.last().t_s;
+  s["frames"] = frames;
+  s["stop_reason"] = stop_reason;
+  s["parked"] = sim.parked();
+  const char* axes[6] = {"x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const double k = i < 3 ? 1.0 : units::to_deg(1.0);
+    s["max_excursion"][axes[i]] = {{"min", lo[i] * k}, {"max", hi[i] * k}};
+  }
+  const platform::MotionLimiterState& lim = sim.limiter();
+  s["frames_limited"] = {{"any", lim.limited_frames},
+                         {"pose", lim.pose_limited_frames},
+                         {"rate", lim.rate_limited_frames},
+                         {"rejected", lim.rejected_frames}};
+  s["max_actuator_speed"] = max_speed;
+  s["max_actuator_speed_unit"] =
+      sim.setup().geometry.type == platform::ActuatorType::rotary_servo ? "rad/s" : "m/s";
+  s["cue_scores"] = scores_json(sim.cue_scores());
+  s["washout_faults"] = sim.last().washout.fault_count;
+  const auto stats = sim.integrator_stats();
+  s["integrator"] = {{"steps", stats.steps},
+                     {"rhs_evaluations", stats.rhs_evaluations},
+                     {"restarts", stats.reinits}};
+  s["timing"] = {{"compute", timing_json(summarize(compute_s))},
+                 {"wakeup_jitter", timing_json(summarize(pacer.wakeup_jitter_s()))},
+                 {"overruns", pacer.overruns()},
+                 {"fast", o.fast},
+                 {"wall_s", wall_s},
+                 {"real_time_factor", wall_s > 0.0 ? sim.last().t_s / wall_s : 0.0}};
+  if (maestro) {
+    s["serial"] = {{"device", o.serial},
+                   {"frames_sent", serial_sent},
+                   {"frames_dropped", serial_dropped},
+                   {"disconnects", port->counters().disconnects}};
+  }
+  nlohmann::json failed = nlohmann::json::array();
+  for (const ExpectCheck& c : checks) {
+    if (c.violation) failed.push_back(*c.violation);
+  }
+  s["expect_failures"] = failed;
+  std::ofstream(out_dir / "summary.json") << s.dump(2) << "\n";
+
+  std::string plot_error;
+  if (!draw_plots(out_dir / "log.csv", out_dir, "motion", motion_panels(), plot_error)) {
+    fmt::print(stderr, "aeroworks run: no plots: {}\n", plot_error);
+  }
+  if (!o.quiet) {
+    fmt::print("{}: {:.1f} s simulated in {:.2f} s ({}), log and plots in {}\n", sc.file,
+               sim.last().t_s, wall_s, stop_reason, out_dir.string());
+  }
+  for (const nlohmann::json& v : failed)
+    fmt::print(stderr, "aeroworks run: {}: {}\n", sc.file, v.get<std::string>());
+  return failed.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+void register_run_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("run", "Run a scenario through the whole chain and drive the platform");
+  cmd->add_option("scenario", o->scenario, "Scenario YAML file (default: the takeoff scenario)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--aircraft", o->aircraft, "Override the scenario's aircraft file")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--washout", o->washout, "Override the scenario's washout file")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--platform", o->platform, "Override the scenario's platform file")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--duration", o->duration_s, "Override the duration, s")
+      ->check(CLI::Range(0.0, 86400.0));
+  cmd->add_option("--rate", o->rate_hz, "Override the frame rate, Hz")
+      ->check(CLI::Range(20.0, 1000.0));
+  cmd->add_flag("--fast", o->fast, "Run as fast as possible (batch), with a progress bar");
+  cmd->add_flag("--quiet", o->quiet, "No status line");
+  cmd->add_option("--out", o->out_dir,
+                  "Folder for log.csv, summary.json and plots (default out/SCENARIO)");
+  cmd->add_option("--serial", o->serial, "Serial device of the Pololu Maestro (e.g. /dev/ttyACM0)");
+  cmd->callback([o, &exit_code] { exit_code = run(*o); });
+}
+
+}  // namespace aw::apps

@@ -1,0 +1,243 @@
+#include "apps/simulator.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "aircraft/trim.hpp"
+#include "common/units.hpp"
+#include "cueing/washout_params.hpp"
+#include "platform/feasibility.hpp"
+#include "platform/head_frame.hpp"
+#include "platform/inverse_kinematics.hpp"
+#include "platform/servo_pulse.hpp"
+
+namespace aw::apps {
+namespace {
+
+namespace ac = aw::aircraft;
+namespace pf = aw::platform;
+
+ac::TurbulenceIntensity intensity_of(const std::string& level) {
+  if (level == "light") return ac::TurbulenceIntensity::light;
+  if (level == "moderate") return ac::TurbulenceIntensity::moderate;
+  if (level == "severe") return ac::TurbulenceIntensity::severe;
+  return ac::TurbulenceIntensity::none;
+}
+
+Eigen::Vector3d wind_ned(double from_deg, double speed_mps) {
+  // A wind from the north blows towards the south: velocity (-V, 0, 0) in NED.
+  const double from = from_deg * units::deg;
+  return {-speed_mps * std::cos(from), -speed_mps * std::sin(from), 0.0};
+}
+
+// The park pose: the platform lowered to 90 % of its deepest feasible heave, found by
+// bisection on the geometry's own feasibility test.
+pf::Pose park_pose(const pf::Geometry& g) {
+  const auto feasible = [&](double down_m) {
+    return pf::is_feasible(g, pf::pose_from_neutral(g, {0.0, 0.0, down_m}, 0.0, 0.0, 0.0));
+  };
+  double lo = 0.0, hi = 0.5;
+  if (feasible(hi)) lo = hi;
+  for (int i = 0; i < 40 && hi - lo > 1e-5; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (feasible(mid) ? lo : hi) = mid;
+  }
+  pf::Pose p;
+  p.p_w_m = {0.0, 0.0, 0.9 * lo};
+  return p;
+}
+
+}  // namespace
+
+RunSetup load_run_setup(const Scenario& scenario) {
+  RunSetup s;
+  s.scenario = scenario;
+  s.aircraft = ac::load_aircraft(scenario.aircraft);
+  s.washout = cueing::load_washout(scenario.washout, scenario.rate_hz);
+  s.geometry = pf::load_geometry(scenario.platform);
+  s.limits = pf::actuator_limits(s.geometry);
+  return s;
+}
+
+Simulator::Simulator(RunSetup setup)
+    : setup_(std::move(setup)),
+      dt_(1.0 / setup_.scenario.rate_hz),
+      washout_(cueing::make_washout_state(setup_.washout)),
+      vestibular_(
+          cueing::make_vestibular_model(setup_.washout.perception, setup_.scenario.rate_hz)),
+      scoring_(cueing::make_scoring_state(vestibular_)),
+      supervisor_(park_pose(setup_.geometry), MotionTiming{}),
+      limiter_(pf::initial_limiter_state(setup_.geometry)) {
+  start_aircraft();
+  // Start the limiter where the supervisor starts: parked.
+  const pf::Pose parked =
+      pf::pose_from_head(setup_.geometry, supervisor_.step(pf::Pose{}, 0.0).p_w_m, 0.0, 0.0, 0.0);
+  pf::LimitedCommand c;
+  for (int i = 0; i < 400 && (c.pose.p_w_m - parked.p_w_m).norm() > 1e-9; ++i) {
+    c = pf::limit_motion(setup_.geometry, setup_.limits, limiter_, parked, 0.1);
+  }
+  limiter_.velocities = {};
+  limiter_.frames = limiter_.limited_frames = limiter_.pose_limited_frames = 0;
+  limiter_.rate_limited_frames = limiter_.rejected_frames = 0;
+  limiter_.out_of_range_until_s = -1.0;
+  out_.command = c;
+}
+
+void Simulator::start_aircraft() {
+  Scenario& sc = setup_.scenario;
+  const InitialCondition& in = sc.initial;
+  environment_.ground_elevation_m =
+      in.ground_elevation_m.value_or(in.trim == InitialTrim::ground ? in.alt_m : 0.0);
+  for (const Event& e : sc.events) {
+    if (e.t_s > 0.0) break;
+    if (e.kind == EventKind::turbulence)
+      environment_.turbulence.intensity = intensity_of(e.turbulence_level);
+    if (e.kind == EventKind::wind)
+      environment_.wind_ned_mps = wind_ned(e.wind_from_deg, e.wind_speed_mps);
+  }
+
+  ac::InitialCondition ic;
+  ic.position = {in.lat_deg * units::deg, in.lon_deg * units::deg, in.alt_m};
+  ic.attitude = {in.roll_deg * units::deg, in.pitch_deg * units::deg, in.heading_deg * units::deg};
+  if (in.velocity_ned_mps) {
+    ic.velocity_axes = ac::InitialCondition::VelocityAxes::ned;
+    ic.velocity_mps = {(*in.velocity_ned_mps)[0], (*in.velocity_ned_mps)[1],
+                       (*in.velocity_ned_mps)[2]};
+  } else {
+    ic.velocity_axes = ac::InitialCondition::VelocityAxes::body;
+    ic.velocity_mps = {in.airspeed_mps.value_or(0.0), 0.0, 0.0};
+  }
+  ic.omega_b_radps =
+      Eigen::Vector3d(in.body_rates_dps[0], in.body_rates_dps[1], in.body_rates_dps[2]) *
+      units::deg;
+
+  std::optional<ac::TrimResult> trimmed;
+  if (in.trim != InitialTrim::none) {
+    ac::TrimTarget t;
+    t.kind = in.trim == InitialTrim::ground ? ac::TrimKind::ground : ac::TrimKind::straight;
+    t.airspeed_mps = in.airspeed_mps.value_or(0.0);
+    t.altitude_m = in.alt_m;
+    t.lat_rad = ic.position.lat_rad;
+    t.lon_rad = ic.position.lon_rad;
+    t.heading_rad = ic.attitude.yaw_rad;
+    t.flaps_deg = in.controls.flaps_deg;
+    t.ground_elevation_m = environment_.ground_elevation_m;
+    if (t.kind == ac::TrimKind::ground) t.throttle = in.controls.throttle;
+    trimmed = ac::trim(setup_.aircraft, t);
+    if (!trimmed->converged) {
+      throw std::runtime_error(sc.file + ": initial trim failed: " + trimmed->message);
+    }
+    // The trim's controls become the scenario's base controls; flaps and brakes stay.
+    aircraft::ControlInputs u = trimmed->controls;
+    u.brake_left = in.controls.brake_left;
+    u.brake_right = in.controls.brake_right;
+    if (t.kind == ac::TrimKind::ground) u.throttle = in.controls.throttle;
+    sc.initial.controls = u;
+    ic = trimmed->initial;
+  }
+  sim_ = std::make_unique<ac::Simulation>(setup_.aircraft.params, setup_.aircraft.forces, ic,
+                                          environment_, sc.initial.controls);
+  if (trimmed) sim_->set_state(0.0, trimmed->state, trimmed->model_x);
+  out_.aircraft = sim_->state();
+}
+
+void Simulator::freeze(const std::string& why) {
+  if (frozen_) return;
+  frozen_ = true;
+  fault_ = why;
+  supervisor_.park();
+}
+
+void Simulator::pause() {
+  paused_ = true;
+  supervisor_.pause();
+}
+
+void Simulator::resume() {
+  paused_ = false;
+  supervisor_.resume();
+}
+
+void Simulator::apply(const Event& e) {
+  switch (e.kind) {
+    case EventKind::pause: pause(); break;
+    case EventKind::resume: resume(); break;
+    case EventKind::park: park(); break;
+    case EventKind::release_brakes: break;  // a control input (scenario.cpp)
+    case EventKind::turbulence:
+    case EventKind::wind: {
+      if (e.kind == EventKind::turbulence)
+        environment_.turbulence.intensity = intensity_of(e.turbulence_level);
+      if (e.kind == EventKind::wind)
+        environment_.wind_ned_mps = wind_ned(e.wind_from_deg, e.wind_speed_mps);
+      sim_->set_environment(environment_);
+      break;
+    }
+  }
+}
+
+const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
+                                    const std::optional<ExternalCue>& external) {
+  const pf::Geometry& g = setup_.geometry;
+  out_.controls = controls;
+
+  // 2. aircraft
+  if (!paused_ && !frozen_ && !external) {
+    try {
+      sim_->advance_to(sim_->time_s() + dt_, controls);
+      out_.aircraft = sim_->state();
+      if (sim_->ground_impact()) freeze("ground impact");
+      if (!out_.aircraft.f_head_b_mps2.allFinite() || !out_.aircraft.omega_b_radps.allFinite()) {
+        freeze("non-finite aircraft state");
+      }
+    } catch (const std::exception& e) {
+      freeze(std::string("aircraft model failed: ") + e.what());
+    }
+  }
+  out_.t_s += dt_;
+
+  // 3. cue at the pilot's head
+  cueing::WashoutInput cue;
+  if (external) {
+    cue.f_head_b_mps2 = external->f_head_b_mps2;
+    cue.omega_b_radps = external->omega_b_radps;
+    cue.paused = external->paused || paused_;
+  } else {
+    cue.f_head_b_mps2 = out_.aircraft.f_head_b_mps2;
+    cue.omega_b_radps = out_.aircraft.omega_b_radps;
+    cue.paused = paused_ || frozen_;
+  }
+
+  // 4. washout, and its score against the aircraft's motion
+  out_.washout = cueing::washout_step(setup_.washout, washout_, cue);
+  cueing::score_frame(vestibular_, setup_.washout.perception, scoring_, out_.washout);
+
+  // 5. supervisor: engage, hold, wash out, park
+  out_.head_request = supervisor_.step(out_.washout.pose, dt_);
+
+  // 6. limits, on the platform-centre pose the head pose asks for
+  const pf::Pose& h = out_.head_request;
+  const pf::Pose request = pf::pose_from_head(g, h.p_w_m, h.roll_rad, h.pitch_rad, h.yaw_rad);
+  out_.command = pf::limit_motion(g, setup_.limits, limiter_, request, dt_);
+  out_.platform_displacement_m = pf::displacement_from_neutral(g, out_.command.pose);
+
+  // 7. actuators
+  const pf::InverseKinematics ik = pf::inverse_kinematics(g, out_.command.pose);
+  for (std::size_t i = 0; i < 6; ++i) out_.leg_lengths_m[i] = ik.leg_lengths_m[i];
+  if (g.type == pf::ActuatorType::rotary_servo) {
+    for (std::size_t i = 0; i < 6; ++i)
+      out_.servo_angles_deg[i] = units::to_deg(out_.command.positions[i]);
+    out_.maestro_targets = pf::maestro_targets(g, out_.command.positions);
+  }
+  out_.motion = supervisor_.state();
+  out_.paused = paused_;
+  out_.frozen = frozen_;
+  out_.fault = fault_;
+  return out_;
+}
+
+cueing::CueScores Simulator::cue_scores() const {
+  return cueing::scores(scoring_, dt_);
+}
+
+}  // namespace aw::apps
