@@ -28,6 +28,7 @@
 #include "common/units.hpp"
 #include "comms/maestro_link.hpp"
 #include "comms/serial_port.hpp"
+#include "platform/servo_pulse.hpp"
 
 namespace aw::apps {
 namespace {
@@ -121,6 +122,26 @@ nlohmann::json scores_json(const cueing::CueScores& s) {
   return j;
 }
 
+// The Maestro's own target limits are the servos' travel, as the platform file maps it to
+// pulses: the Maestro then refuses exactly what the platform library would never command.
+comms::MaestroLinkConfig maestro_config(const platform::Geometry& g) {
+  double lo = 1e9, hi = -1e9;
+  for (const platform::ServoChannel& c : g.servos.channels) {
+    for (double a : {g.servos.min_angle_rad, g.servos.max_angle_rad}) {
+      const double us = platform::pulse_us(c, a);
+      lo = std::min(lo, us);
+      hi = std::max(hi, us);
+    }
+  }
+  comms::MaestroLinkConfig config;
+  config.first_channel = static_cast<std::uint8_t>(g.servos.channels[0].channel);
+  config.min_target =
+      comms::maestro::Target::quarter_us(static_cast<std::uint16_t>(std::floor(4.0 * lo)));
+  config.max_target =
+      comms::maestro::Target::quarter_us(static_cast<std::uint16_t>(std::ceil(4.0 * hi)));
+  return config;
+}
+
 int run(const RunOptions& o) {
   Scenario scenario = load_scenario(o.scenario);
   if (!o.aircraft.empty()) scenario.aircraft = o.aircraft;
@@ -148,7 +169,7 @@ int run(const RunOptions& o) {
     comms::SerialConfig config;
     config.device = o.serial;
     port = std::make_unique<comms::SerialPort>(config);
-    maestro = std::make_unique<comms::MaestroLink>(*port, comms::MaestroLinkConfig{});
+    maestro = std::make_unique<comms::MaestroLink>(*port, maestro_config(sim.setup().geometry));
   }
 
   CsvLog log(out_dir / "log.csv", run_log_columns());

@@ -55,3 +55,11 @@ aw_ik_test("the workspace report lists every axis"
 aw_ik_test("--draw writes an SVG with the base, plate, arms and rods in two views"
   "^48 lines\n$"
   sh -c "$<TARGET_FILE:aeroworks> ik --platform ${AW_MODEL} --pose 0 0 0 0 0 10deg --draw ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg >/dev/null && python3 -c \"print(len(__import__('xml.dom.minidom').dom.minidom.parse(__import__('sys').argv[1]).getElementsByTagName('line')), 'lines')\" ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg")
+
+# aeroworks run end to end, on the real executable.
+aw_add_test_suite(apps_run
+  SOURCES test_run.cpp
+  DEPS aeroworks::app nlohmann_json::nlohmann_json)
+target_compile_definitions(test_apps_run PRIVATE AW_AEROWORKS="$<TARGET_FILE:aeroworks>")
+target_link_libraries(test_apps_run PRIVATE util)
+add_dependencies(test_apps_run aeroworks)

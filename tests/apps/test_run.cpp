@@ -1,0 +1,233 @@
+// aeroworks run end to end: the real executable on the shipped scenarios, asserted on the
+// log it writes (thesis 8.7), on a pseudo-terminal standing in for the Maestro, and under
+// SIGTERM.
+#include <doctest/doctest.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/csv_log.hpp"
+
+using aw::apps::CsvTable;
+using aw::apps::read_csv;
+
+namespace {
+
+const std::filesystem::path source = AW_SOURCE_DIR;
+
+std::filesystem::path out_dir(const std::string& name) {
+  const auto dir = std::filesystem::path(AW_BINARY_DIR) / "test-runs" / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+int run_aeroworks(const std::string& args) {
+  const std::string cmd = std::string("\"") + AW_AEROWORKS + "\" run " + args + " --quiet";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// Values of a column over a time window [t0, t1].
+std::vector<double> window(const CsvTable& t, const std::string& column, double t0, double t1) {
+  const std::size_t ti = t.index("t_s"), ci = t.index(column);
+  std::vector<double> out;
+  for (const auto& r : t.rows) {
+    if (r[ti] >= t0 && r[ti] <= t1) out.push_back(r[ci]);
+  }
+  return out;
+}
+double max_of(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end());
+}
+double min_of(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
+
+nlohmann::json summary(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("take-off: a surge spike at brake release, a nose-up tilt while accelerating, no limit") {
+  const auto dir = out_dir("takeoff");
+  REQUIRE(run_aeroworks((source / "data/scenarios/takeoff.yaml").string() + " --fast --out " +
+                        dir.string()) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  // Brakes come off at 5 s: the high-passed surge acceleration spikes forward and the
+  // platform moves forward, more than anything seen while the brakes held.
+  const double before = max_of(window(log, "plat_x_m", 3.0, 5.0));
+  const auto held = window(log, "wo_hp_fx_mps2", 3.0, 5.0);
+  const double spike = max_of(window(log, "wo_hp_fx_mps2", 5.0, 6.5));
+  CHECK(spike > 0.1);
+  CHECK(spike > 5.0 * std::max(max_of(held), -min_of(held)));
+  CHECK(max_of(window(log, "plat_x_m", 5.0, 8.0)) > before + 0.005);
+  // The sustained acceleration of the ground roll becomes a positive pitch tilt.
+  CHECK(min_of(window(log, "wo_tilt_pitch_deg", 10.0, 30.0)) > 2.0);
+  CHECK(min_of(window(log, "fx_head_mps2", 10.0, 30.0)) > 0.5);
+  // The platform leaves its park, runs, and is parked again at the end.
+  CHECK(max_of(window(log, "out_of_range", 0.0, 1e9)) == 0.0);
+  const auto s = summary(dir);
+  CHECK(s["parked"] == true);
+  CHECK(s["frames_limited"]["pose"] == 0);
+  CHECK(max_of(window(log, "h_agl_m", 40.0, 52.0)) > 20.0);  // it flew
+  CHECK(std::filesystem::file_size(dir / "motion.png") > 10000);
+  CHECK(std::filesystem::exists(dir / "motion.svg"));
+}
+
+TEST_CASE("roll: the platform rolls with each onset, returns, and tilts back when the roll stops") {
+  const auto dir = out_dir("roll");
+  REQUIRE(run_aeroworks((source / "data/scenarios/roll.yaml").string() + " --fast --out " +
+                        dir.string()) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  // Left roll from 5 to 7 s (p < 0): the platform rolls left at the onset ...
+  CHECK(min_of(window(log, "p_dps", 5.2, 7.0)) < -10.0);
+  CHECK(min_of(window(log, "plat_roll_deg", 5.0, 7.0)) < -1.0);
+  // ... tilts the other way when the roll stops, and comes back to neutral.
+  CHECK(max_of(window(log, "plat_roll_deg", 7.2, 10.0)) > 0.3);
+  CHECK(std::abs(window(log, "plat_roll_deg", 12.4, 12.5).back()) < 0.3);
+  // Right roll from 13 to 15 s: the mirror image.
+  CHECK(max_of(window(log, "plat_roll_deg", 13.0, 15.0)) > 1.0);
+  CHECK(min_of(window(log, "plat_roll_deg", 15.2, 18.0)) < -0.3);
+}
+
+TEST_CASE("cruise: a trimmed aircraft with no input holds its altitude; the platform rests") {
+  const auto dir = out_dir("cruise");
+  REQUIRE(run_aeroworks((source / "data/scenarios/cruise.yaml").string() + " --fast --out " +
+                        dir.string()) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  const auto alt = window(log, "alt_m", 0.0, 60.0);
+  CHECK(max_of(alt) - min_of(alt) < 1.0);
+  // The steady cue of level flight is a steady nose-up tilt (f_x = g sin theta): once
+  // engaged the platform holds still.
+  for (const char* c : {"plat_x_m", "plat_y_m", "plat_z_m", "plat_pitch_deg", "plat_roll_deg"}) {
+    CAPTURE(c);
+    const auto v = window(log, c, 20.0, 60.0);
+    CHECK(max_of(v) - min_of(v) < 1e-3);
+  }
+}
+
+TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
+  const auto dir = out_dir("expect");
+  std::filesystem::create_directories(dir);
+  std::ifstream in(source / "data/scenarios/cruise.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("{column: alt_m, min: 995, max: 1005}"), 36,
+               "{column: alt_m, min: 995, max: 999}");
+  // The copy lives beside the run's output; its file paths point back into data/.
+  for (std::size_t at; (at = text.find("../")) != std::string::npos;) {
+    text.replace(at, 3, (source / "data").string() + "/");
+  }
+  const auto file = dir / "expect.yaml";
+  std::ofstream(file) << text;
+  const int rc =
+      run_aeroworks(file.string() + " --fast --duration 5 --out " + dir.string() + " 2>/dev/null");
+  CHECK(rc == 1);
+  const auto s = summary(dir);
+  REQUIRE(s["expect_failures"].size() == 1);
+  CHECK(s["expect_failures"][0].get<std::string>().find("alt_m") != std::string::npos);
+}
+
+TEST_CASE(
+    "--serial: one Set Multiple Targets frame per frame, every target inside the servo range") {
+  int master = -1, slave = -1;
+  char name[256] = {};
+  REQUIRE(openpty(&master, &slave, name, nullptr, nullptr) == 0);
+  // Keep the slave open in this process too, so the device exists until the run opens it.
+  std::vector<std::uint8_t> bytes;
+  bool done = false;
+  std::thread reader([&] {
+    std::uint8_t buf[4096];
+    while (!done) {
+      pollfd p{master, POLLIN, 0};
+      if (poll(&p, 1, 50) > 0 && (p.revents & POLLIN)) {
+        const ssize_t n = read(master, buf, sizeof buf);
+        if (n > 0) bytes.insert(bytes.end(), buf, buf + n);
+      }
+    }
+  });
+  const auto dir = out_dir("serial");
+  // In real time, as a real Maestro takes frames: 1 s of the scenario, then the park.
+  const int rc = run_aeroworks((source / "data/scenarios/roll.yaml").string() +
+                               " --duration 1 --serial " + name + " --out " + dir.string());
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  done = true;
+  reader.join();
+  close(slave);
+  close(master);
+  REQUIRE(rc == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+
+  // Decode the byte stream as the Maestro would (user's guide, compact protocol).
+  // The servos' travel in the platform file: +/-60 deg at 10 us/deg about 1500 us.
+  const int lowest = 4 * 900, highest = 4 * 2100;
+  std::size_t frames = 0, i = 0;
+  bool in_range = true;
+  while (i < bytes.size()) {
+    const std::uint8_t cmd = bytes[i];
+    if (cmd == 0x9F) {
+      REQUIRE(i + 3 <= bytes.size());
+      const std::size_t n = bytes[i + 1];
+      REQUIRE(n == 6);
+      REQUIRE(i + 3 + 2 * n <= bytes.size());
+      for (std::size_t k = 0; k < n; ++k) {
+        const int target = bytes[i + 3 + 2 * k] | (bytes[i + 4 + 2 * k] << 7);
+        in_range = in_range && target >= lowest && target <= highest;  // never 0
+      }
+      ++frames;
+      i += 3 + 2 * n;
+    } else if (cmd == 0x87 || cmd == 0x89 || cmd == 0x84) {
+      i += 4;  // Set Speed / Set Acceleration at start-up
+    } else if (cmd == 0xA1) {
+      i += 1;  // Get Errors poll
+    } else if (cmd == 0x90) {
+      i += 2;
+    } else {
+      FAIL("unexpected byte 0x" << std::hex << int(cmd) << " at " << std::dec << i);
+    }
+  }
+  CHECK(in_range);
+  CHECK(frames == log.rows.size());
+  CHECK(summary(dir)["serial"]["frames_dropped"] == 0);
+}
+
+TEST_CASE("SIGTERM mid-run parks the platform and leaves a complete, readable log") {
+  const auto dir = out_dir("sigterm");
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string scenario = (source / "data/scenarios/cruise.yaml").string();
+    const std::string out = dir.string();
+    execl(AW_AEROWORKS, AW_AEROWORKS, "run", scenario.c_str(), "--out", out.c_str(), "--quiet",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(5000));  // engaged and running
+  REQUIRE(kill(pid, SIGTERM) == 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  const auto s = summary(dir);
+  CHECK(s["stop_reason"] == "stopped by signal");
+  CHECK(s["parked"] == true);
+  CHECK(s["simulated_s"].get<double>() < 30.0);
+  const CsvTable log = read_csv(dir / "log.csv");  // throws on a torn row
+  REQUIRE(log.rows.size() > 40);
+  CHECK(log.rows.back()[log.index("motion_state")] == 0.0);  // parked
+  CHECK(s["timing"]["overruns"].get<int>() >= 0);
+}
