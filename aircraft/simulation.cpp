@@ -131,7 +131,8 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
 
 Simulation::~Simulation() = default;
 
-RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
+RigidBodyState rigid_body_state_from(const AircraftParams& params,
+                                     const InitialCondition& initial) {
   const Geodetic& p = initial.position;
   const Eigen::Quaterniond q_nb = quaternion_from_euler(initial.attitude);
   const Eigen::Matrix3d r_nb = q_nb.toRotationMatrix();
@@ -139,7 +140,7 @@ RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
   s.v_b_mps = initial.velocity_axes == InitialCondition::VelocityAxes::ned
                   ? Eigen::Vector3d(r_nb.transpose() * initial.velocity_mps)
                   : initial.velocity_mps;
-  if (params_.earth.model == EarthModel::flat) {
+  if (params.earth.model == EarthModel::flat) {
     s.position_m = {0.0, 0.0, -p.alt_m};  // the origin is below the start point, at height 0
     s.q_wxyz = {q_nb.w(), q_nb.x(), q_nb.y(), q_nb.z()};
     s.omega_b_radps = initial.omega_b_radps;
@@ -152,6 +153,10 @@ RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
     s.omega_b_radps = initial.omega_b_radps + (r_en * r_nb).transpose() * earth_rate_ecef_radps();
   }
   return s;
+}
+
+RigidBodyState Simulation::state_from(const InitialCondition& initial) const {
+  return rigid_body_state_from(params_, initial);
 }
 
 void Simulation::set_initial_condition(const InitialCondition& initial, double t_s) {
@@ -234,6 +239,19 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls) {
     restart();  // a force-model event: the right-hand side changes character here
   }
   t_ = t_s;
+}
+
+void Simulation::set_environment(const EnvironmentSettings& environment) {
+  const bool new_turbulence = environment.turbulence.intensity != settings_.turbulence.intensity ||
+                              environment.turbulence.seed != settings_.turbulence.seed;
+  settings_ = environment;
+  if (new_turbulence) {
+    turbulence_ = DrydenTurbulence(environment.turbulence);
+    env_.gust_b_mps.setZero();
+  }
+  env_.wind_ned_mps = environment.wind_ned_mps;
+  env_.ground_elevation_m = environment.ground_elevation_m;
+  restart();
 }
 
 std::span<const double> Simulation::model_state() const {

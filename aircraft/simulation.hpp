@@ -45,6 +45,10 @@ struct InitialCondition {
   Eigen::Vector3d omega_b_radps = Eigen::Vector3d::Zero();  // body rate w.r.t. the Earth
 };
 
+// The rigid-body state an initial condition describes, in the aircraft's Earth model (the
+// flat-Earth origin lies at height 0 below the initial position).
+RigidBodyState rigid_body_state_from(const AircraftParams& params, const InitialCondition& initial);
+
 struct EnvironmentSettings {
   Eigen::Vector3d wind_ned_mps = Eigen::Vector3d::Zero();
   TurbulenceParams turbulence;
@@ -84,6 +88,10 @@ class Simulation {
   // Replace the state (trim result, scenario start); restarts the integrator.
   void set_state(double t_s, const RigidBodyState& state, std::span<const double> model_x = {});
   void set_initial_condition(const InitialCondition& initial, double t_s = 0.0);
+  // Changes the wind, the turbulence level or the ground between frames (scenario
+  // events); restarts the integrator, as any discontinuity in the inputs does. A new
+  // turbulence level or seed restarts the forming filters.
+  void set_environment(const EnvironmentSettings& environment);
   // The state an initial condition describes, in this aircraft's Earth model.
   RigidBodyState state_from(const InitialCondition& initial) const;
 

@@ -1,15 +1,11 @@
 // aeroworks: the simulator, its tools and its DDS peers behind one command.
 #include <fmt/core.h>
-#include <CLI/CLI.hpp>
 
+#include <CLI/CLI.hpp>
 #include <exception>
 
-#include "apps/monitor_command.hpp"
+#include "apps/commands.hpp"
 #include "aw/version.hpp"
-
-namespace aw::apps {
-void register_ik_command(CLI::App& app, int& exit_code);  // ik_command.cpp
-}  // namespace aw::apps
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -18,8 +14,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", fmt::format("aeroworks {}", aw::version));
   app.require_subcommand(0, 1);
   int exit_code = 0;
-  aw::apps::add_monitor_command(app, exit_code);
+  aw::apps::register_run_command(app, exit_code);
+  aw::apps::register_trim_command(app, exit_code);
   aw::apps::register_ik_command(app, exit_code);
+  aw::apps::register_monitor_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

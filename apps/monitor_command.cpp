@@ -1,4 +1,4 @@
-#include "apps/monitor_command.hpp"
+#include "apps/commands.hpp"
 
 #include <fmt/core.h>
 #include <fmt/os.h>
@@ -204,7 +204,7 @@ int run_monitor(const MonitorOptions& o) {
 
 }  // namespace
 
-void add_monitor_command(CLI::App& app, int& exit_code) {
+void register_monitor_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<MonitorOptions>();
   CLI::App* cmd = app.add_subcommand(
       "monitor",

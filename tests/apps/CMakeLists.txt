@@ -7,6 +7,22 @@ add_test(NAME "apps: --help lists the program" COMMAND aeroworks --help)
 set_tests_properties("apps: --help lists the program" PROPERTIES
   PASS_REGULAR_EXPRESSION "AeroWorks")
 
+aw_add_test_suite(apps
+  SOURCES test_scenario.cpp test_frame_pacer.cpp test_csv_log.cpp test_status_line.cpp test_motion_supervisor.cpp
+  DEPS aeroworks::app)
+
+# aeroworks trim, as a user runs it.
+add_test(NAME "apps: trim of the F-16 at 502 ft/s converges and reports JSON"
+  COMMAND aeroworks trim --aircraft data/aircraft/f16.yaml --airspeed 502ft/s --modes --format json
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim of the F-16 at 502 ft/s converges and reports JSON" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"converged\": true.*\"modes\": \\[.*\"name\": \"Dutch roll\"")
+add_test(NAME "apps: trim below the stall speed fails and names the limit"
+  COMMAND sh -c "\"$<TARGET_FILE:aeroworks>\" trim --aircraft data/aircraft/f16.yaml --airspeed 90ft/s 2>&1; echo exit=$?"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim below the stall speed fails and names the limit" PROPERTIES
+  PASS_REGULAR_EXPRESSION "throttle saturates at 1.0: 27.43 m/s is below the power-on stall speed.*exit=1")
+
 # aeroworks ik (platform inverse kinematics), run from the repository root.
 function(aw_ik_test name expected)
   add_test(NAME "apps: ik ${name}" COMMAND ${ARGN})
@@ -39,3 +55,11 @@ aw_ik_test("the workspace report lists every axis"
 aw_ik_test("--draw writes an SVG with the base, plate, arms and rods in two views"
   "^48 lines\n$"
   sh -c "$<TARGET_FILE:aeroworks> ik --platform ${AW_MODEL} --pose 0 0 0 0 0 10deg --draw ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg >/dev/null && python3 -c \"print(len(__import__('xml.dom.minidom').dom.minidom.parse(__import__('sys').argv[1]).getElementsByTagName('line')), 'lines')\" ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg")
+
+# aeroworks run end to end, on the real executable.
+aw_add_test_suite(apps_run
+  SOURCES test_run.cpp
+  DEPS aeroworks::app nlohmann_json::nlohmann_json)
+target_compile_definitions(test_apps_run PRIVATE AW_AEROWORKS="$<TARGET_FILE:aeroworks>")
+target_link_libraries(test_apps_run PRIVATE util)
+add_dependencies(test_apps_run aeroworks)

@@ -1,0 +1,17 @@
+// The subcommands of `aeroworks`. Each lives in its own file and registers its options and
+// a callback on the application; the callback stores the process exit status in exit_code
+// (0 success; non-zero as each command documents) and throws only for errors that main()
+// reports as "aeroworks: error: ...".
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace aw::apps {
+
+void register_run_command(CLI::App& app, int& exit_code);   // run_command.cpp
+void register_trim_command(CLI::App& app, int& exit_code);  // trim_command.cpp
+void register_ik_command(CLI::App& app, int& exit_code);    // ik_command.cpp
+// aeroworks monitor, the reference cockpit display: exit status 3 when nothing was heard.
+void register_monitor_command(CLI::App& app, int& exit_code);  // monitor_command.cpp
+
+}  // namespace aw::apps

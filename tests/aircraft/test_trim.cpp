@@ -1,0 +1,98 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "aircraft/airframe.hpp"
+#include "aircraft/trim.hpp"
+#include "common/units.hpp"
+
+using namespace aw::aircraft;
+namespace units = aw::units;
+
+namespace {
+
+Aircraft f16() {  // textbook CG, 0.35 c
+  const aw::YamlMap root = aw::YamlMap::load_file(AW_SOURCE_DIR "/data/aircraft/f16.yaml");
+  Aircraft a;
+  a.params = read_aircraft_params(root);
+  a.forces = read_force_model(root, a.params.mass.cg_ref_m);
+  root.finish();
+  return a;
+}
+
+struct PublishedTrim {
+  double vt_fps, throttle, alpha_deg, elevator_deg;
+};
+
+// Stevens & Lewis, 3rd ed., Table 3.6-2: steady wings-level flight at sea level, xcg 0.35.
+constexpr PublishedTrim table_3_6_2[] = {
+    {130, 0.816, 45.6, 20.1},     {140, 0.736, 40.3, -1.36},   {150, 0.619, 34.6, 0.173},
+    {170, 0.464, 27.2, 0.621},    {200, 0.287, 19.7, 0.723},   {260, 0.148, 11.6, -0.090},
+    {300, 0.122, 8.49, -0.591},   {350, 0.107, 5.87, -0.539},  {400, 0.108, 4.16, -0.591},
+    {440, 0.113, 3.19, -0.671},   {500, 0.137, 2.14, -0.756},  {540, 0.160, 1.63, -0.798},
+    {600, 0.200, 1.04, -0.846},   {640, 0.230, 0.742, -0.871}, {700, 0.282, 0.382, -0.900},
+    {800, 0.378, -0.045, -0.943},
+};
+
+}  // namespace
+
+TEST_CASE("the F-16 reproduces the textbook's level-flight trims (Table 3.6-2)") {
+  const Aircraft aircraft = f16();
+  for (const PublishedTrim& p : table_3_6_2) {
+    CAPTURE(p.vt_fps);
+    TrimTarget target;
+    target.airspeed_mps = p.vt_fps * units::ft;
+    target.altitude_m = 0.0;
+    const TrimResult r = trim(aircraft, target);
+    REQUIRE_MESSAGE(r.converged, r.message);
+    CHECK(std::abs(r.controls.throttle - p.throttle) <= 0.002);
+    CHECK(std::abs(units::to_deg(r.alpha_rad) - p.alpha_deg) <= 0.05);
+    CHECK(std::abs(units::to_deg(r.elevator_rad) - p.elevator_deg) <= 0.02);
+    CHECK(std::abs(r.beta_rad) < 1e-9);
+    CHECK(std::abs(r.cm_cg) < 1e-6);
+  }
+}
+
+namespace {
+
+// Flies a trim for 60 s with its controls held and returns the worst altitude and airspeed
+// departures from the trim.
+std::pair<double, double> fly_trim(const Aircraft& aircraft, const TrimTarget& target) {
+  const TrimResult r = trim(aircraft, target);
+  REQUIRE_MESSAGE(r.converged, r.message);
+  Simulation sim(aircraft.params, aircraft.forces, r.initial, {}, r.controls);
+  sim.set_state(0.0, r.state, r.model_x);
+  double worst_alt = 0.0, worst_speed = 0.0;
+  for (int frame = 1; frame <= 60 * 40; ++frame) {
+    sim.advance_to(frame / 40.0, r.controls);
+    const AircraftState s = sim.state();
+    worst_alt = std::max(worst_alt, std::abs(s.position.alt_m - target.altitude_m));
+    worst_speed = std::max(worst_speed, std::abs(s.airspeed_mps - target.airspeed_mps));
+  }
+  return {worst_alt, worst_speed};
+}
+
+}  // namespace
+
+TEST_CASE("a trimmed C172P flown for 60 s holds its altitude and airspeed") {
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.airspeed_mps = 100.0 * units::kt;
+  target.altitude_m = 1000.0 * units::ft;
+  target.lat_rad = 49.15 * units::deg;
+  target.lon_rad = 16.69 * units::deg;
+  const auto [alt, speed] = fly_trim(c172, target);
+  CHECK(alt < 1.0);
+  CHECK(speed < 0.1);
+}
+
+TEST_CASE("a trimmed F-16 with its CG forward (statically stable) holds for 60 s") {
+  const Aircraft f16_forward =
+      load_aircraft(AW_SOURCE_DIR "/data/aircraft/f16.yaml", /*xcg_mac=*/0.30);
+  TrimTarget target;
+  target.airspeed_mps = 502.0 * units::ft;
+  target.altitude_m = 0.0;
+  const auto [alt, speed] = fly_trim(f16_forward, target);
+  CHECK(alt < 1.0);
+  CHECK(speed < 0.1);
+}
