@@ -1,5 +1,7 @@
 #include "apps/motion_supervisor.hpp"
 
+#include "platform/feasibility.hpp"
+
 #include <algorithm>
 
 namespace aw::apps {
@@ -22,15 +24,6 @@ const char* to_string(MotionState state) {
     case MotionState::parking: return "parking";
   }
   return "?";
-}
-
-platform::Pose blend(const platform::Pose& a, const platform::Pose& b, double s) {
-  platform::Pose p;
-  p.p_w_m = a.p_w_m + s * (b.p_w_m - a.p_w_m);
-  p.roll_rad = a.roll_rad + s * (b.roll_rad - a.roll_rad);
-  p.pitch_rad = a.pitch_rad + s * (b.pitch_rad - a.pitch_rad);
-  p.yaw_rad = a.yaw_rad + s * (b.yaw_rad - a.yaw_rad);
-  return p;
 }
 
 MotionSupervisor::MotionSupervisor(platform::Pose park_pose, MotionTiming timing)
@@ -92,7 +85,7 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
     case MotionState::parking: {
       elapsed_s_ += dt_s;
       const double s = smooth_step(elapsed_s_ / duration_s_);
-      last_ = blend(from_, blend_into_cue_ ? cue : to_, s);
+      last_ = platform::interpolate(from_, blend_into_cue_ ? cue : to_, s);
       if (elapsed_s_ >= duration_s_) {
         if (state_ == MotionState::engaging) state_ = MotionState::running;
         if (state_ == MotionState::parking) state_ = MotionState::parked;

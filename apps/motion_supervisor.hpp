@@ -57,7 +57,4 @@ class MotionSupervisor {
   bool blend_into_cue_ = false;  // engaging / resuming: the target is the moving cue
 };
 
-// Linear interpolation of poses in each coordinate (small angles, as platform poses are).
-platform::Pose blend(const platform::Pose& a, const platform::Pose& b, double s);
-
 }  // namespace aw::apps
