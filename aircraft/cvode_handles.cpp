@@ -1,5 +1,6 @@
 #include "aircraft/cvode_handles.hpp"
 
+#include <kinsol/kinsol.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -7,14 +8,14 @@
 
 namespace aw::aircraft {
 
-int check(int rc, const char* call) {
+int check(int rc, const char* call, FlagName flag_name) {
   if (rc < 0) {
-    char* name = CVodeGetReturnFlagName(rc);
+    char* name = flag_name(rc);
     std::string text = std::string(call) + " failed (return code " + std::to_string(rc);
     if (name != nullptr) {
       text += ", ";
       text += name;
-      std::free(name);  // CVodeGetReturnFlagName allocates with malloc
+      std::free(name);  // the GetReturnFlagName functions allocate with malloc
     }
     throw SundialsError(text + ")");
   }
@@ -30,6 +31,9 @@ void free_vector(N_Vector v) {
 }
 void free_cvode(void* mem) {
   CVodeFree(&mem);
+}
+void free_kinsol(void* mem) {
+  KINFree(&mem);
 }
 void free_matrix(SUNMatrix m) {
   SUNMatDestroy(m);

@@ -1,5 +1,5 @@
-// Move-only owners of the SUNDIALS 6.4 handles the integrator uses, and the one check()
-// that turns a failed call into an exception naming the call.
+// Move-only owners of the SUNDIALS 6.4 handles the integrator (CVODE) and the trim solver
+// (KINSOL) use, and the one check() that turns a failed call into an exception naming it.
 //
 // SUNDIALS return codes: negative is a failure; zero and positive are success or
 // information (e.g. CV_ROOT_RETURN), so check() throws only on negative codes.
@@ -23,9 +23,11 @@ class SundialsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Throws SundialsError("CVodeInit failed (return code -22): ...") for rc < 0; the text
-// comes from CVodeGetReturnFlagName where it applies.
-int check(int rc, const char* call);
+// Throws SundialsError("CVodeInit failed (return code -22, CV_ILL_INPUT)") for rc < 0;
+// the flag's name comes from the solver's own GetReturnFlagName (CVODE's by default,
+// KINGetReturnFlagName for KINSOL calls).
+using FlagName = char* (*)(long int);
+int check(int rc, const char* call, FlagName flag_name = CVodeGetReturnFlagName);
 // For constructors that return a pointer: throws when it is null.
 template <class T>
 T* check_ptr(T* p, const char* call) {
@@ -64,6 +66,7 @@ namespace detail {
 void free_context(SUNContext c);
 void free_vector(N_Vector v);
 void free_cvode(void* mem);
+void free_kinsol(void* mem);
 void free_matrix(SUNMatrix m);
 void free_linear_solver(SUNLinearSolver s);
 void free_nonlinear_solver(SUNNonlinearSolver s);
@@ -72,6 +75,7 @@ void free_nonlinear_solver(SUNNonlinearSolver s);
 using SunContext = UniqueHandle<SUNContext, detail::free_context>;
 using SunVector = UniqueHandle<N_Vector, detail::free_vector>;
 using CvodeMemory = UniqueHandle<void*, detail::free_cvode>;
+using KinsolMemory = UniqueHandle<void*, detail::free_kinsol>;
 using SunMatrix = UniqueHandle<SUNMatrix, detail::free_matrix>;
 using SunLinearSolver = UniqueHandle<SUNLinearSolver, detail::free_linear_solver>;
 using SunNonlinearSolver = UniqueHandle<SUNNonlinearSolver, detail::free_nonlinear_solver>;

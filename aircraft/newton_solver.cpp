@@ -1,5 +1,7 @@
 #include "aircraft/newton_solver.hpp"
 
+#include "aircraft/cvode_handles.hpp"
+
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -13,27 +15,6 @@
 namespace aw::aircraft {
 namespace {
 
-// Owners of the SUNDIALS objects, freed in reverse order of creation.
-struct KinsolSession {
-  SUNContext ctx = nullptr;
-  N_Vector u = nullptr, u_scale = nullptr, f_scale = nullptr;
-  SUNMatrix jac = nullptr;
-  SUNLinearSolver ls = nullptr;
-  void* kin = nullptr;
-  KinsolSession() = default;
-  KinsolSession(const KinsolSession&) = delete;
-  KinsolSession& operator=(const KinsolSession&) = delete;
-  ~KinsolSession() {
-    if (kin) KINFree(&kin);
-    if (ls) SUNLinSolFree(ls);
-    if (jac) SUNMatDestroy(jac);
-    for (N_Vector v : {f_scale, u_scale, u}) {
-      if (v) N_VDestroy(v);
-    }
-    if (ctx) SUNContext_Free(&ctx);
-  }
-};
-
 struct CallbackData {
   const Residual* residual;
   Eigen::VectorXd x, f;
@@ -41,14 +22,8 @@ struct CallbackData {
   std::string last_error;  // KINSOL's own message for a failing flag
 };
 
-void check(int rc, const char* call) {
-  if (rc < 0)
-    throw std::runtime_error(std::string(call) + " failed with code " + std::to_string(rc));
-}
-template <class T>
-T* check_ptr(T* p, const char* call) {
-  if (!p) throw std::runtime_error(std::string(call) + " returned null");
-  return p;
+int check_kinsol(int rc, const char* call) {
+  return check(rc, call, KINGetReturnFlagName);
 }
 
 extern "C" int kinsol_residual(N_Vector u, N_Vector fval, void* user_data) {
@@ -99,35 +74,37 @@ NewtonResult solve_newton(const Residual& residual, const Eigen::VectorXd& x0,
     throw std::invalid_argument("solve_newton: scales must match the number of unknowns");
   }
   CallbackData data{&residual, x0, Eigen::VectorXd::Zero(x0.size()), {}, {}};
-  KinsolSession s;
-  check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
-  s.u = check_ptr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
-  s.u_scale = check_ptr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
-  s.f_scale = check_ptr(N_VNew_Serial(n, s.ctx), "N_VNew_Serial");
+  // Created in dependency order; the members free in reverse (KINSOL memory first).
+  const SunContext ctx = make_context();
+  const SunVector u = make_serial_vector(n, ctx.get());
+  const SunVector u_scale = make_serial_vector(n, ctx.get());
+  const SunVector f_scale_v = make_serial_vector(n, ctx.get());
   for (sunindextype i = 0; i < n; ++i) {
-    NV_Ith_S(s.u, i) = x0[i];
-    NV_Ith_S(s.u_scale, i) = 1.0 / x_scale[i];
-    NV_Ith_S(s.f_scale, i) = 1.0 / f_scale[i];
+    NV_Ith_S(u.get(), i) = x0[i];
+    NV_Ith_S(u_scale.get(), i) = 1.0 / x_scale[i];
+    NV_Ith_S(f_scale_v.get(), i) = 1.0 / f_scale[i];
   }
-  s.kin = check_ptr(KINCreate(s.ctx), "KINCreate");
-  check(KINSetErrHandlerFn(s.kin, kinsol_error, &data), "KINSetErrHandlerFn");
-  check(KINInit(s.kin, kinsol_residual, s.u), "KINInit");
-  check(KINSetUserData(s.kin, &data), "KINSetUserData");
-  s.jac = check_ptr(SUNDenseMatrix(n, n, s.ctx), "SUNDenseMatrix");
-  s.ls = check_ptr(SUNLinSol_Dense(s.u, s.jac, s.ctx), "SUNLinSol_Dense");
-  check(KINSetLinearSolver(s.kin, s.ls, s.jac), "KINSetLinearSolver");
-  check(KINSetFuncNormTol(s.kin, options.residual_tolerance), "KINSetFuncNormTol");
-  check(KINSetScaledStepTol(s.kin, options.step_tolerance), "KINSetScaledStepTol");
-  check(KINSetNumMaxIters(s.kin, options.max_iterations), "KINSetNumMaxIters");
-  check(KINSetMaxSetupCalls(s.kin, 1), "KINSetMaxSetupCalls");  // a fresh Jacobian each step
+  const SunMatrix jac(check_ptr(SUNDenseMatrix(n, n, ctx.get()), "SUNDenseMatrix"));
+  const SunLinearSolver ls(
+      check_ptr(SUNLinSol_Dense(u.get(), jac.get(), ctx.get()), "SUNLinSol_Dense"));
+  const KinsolMemory kin(check_ptr(KINCreate(ctx.get()), "KINCreate"));
+  void* k = kin.get();
+  check_kinsol(KINSetErrHandlerFn(k, kinsol_error, &data), "KINSetErrHandlerFn");
+  check_kinsol(KINInit(k, kinsol_residual, u.get()), "KINInit");
+  check_kinsol(KINSetUserData(k, &data), "KINSetUserData");
+  check_kinsol(KINSetLinearSolver(k, ls.get(), jac.get()), "KINSetLinearSolver");
+  check_kinsol(KINSetFuncNormTol(k, options.residual_tolerance), "KINSetFuncNormTol");
+  check_kinsol(KINSetScaledStepTol(k, options.step_tolerance), "KINSetScaledStepTol");
+  check_kinsol(KINSetNumMaxIters(k, options.max_iterations), "KINSetNumMaxIters");
+  check_kinsol(KINSetMaxSetupCalls(k, 1), "KINSetMaxSetupCalls");  // a fresh Jacobian each step
 
-  const int flag = KINSol(s.kin, s.u, KIN_LINESEARCH, s.u_scale, s.f_scale);
+  const int flag = KINSol(k, u.get(), KIN_LINESEARCH, u_scale.get(), f_scale_v.get());
 
   NewtonResult r;
-  r.x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.u), x0.size());
-  KINGetNumNonlinSolvIters(s.kin, &r.iterations);
-  KINGetNumFuncEvals(s.kin, &r.residual_evaluations);
-  KINGetFuncNorm(s.kin, &r.residual_norm);
+  r.x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(u.get()), x0.size());
+  KINGetNumNonlinSolvIters(k, &r.iterations);
+  KINGetNumFuncEvals(k, &r.residual_evaluations);
+  KINGetFuncNorm(k, &r.residual_norm);
   r.converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK;
   r.message = data.error.empty() ? describe(flag) : "the residual threw: " + data.error;
   // A stalled step is a success only when the residual is in fact small.
