@@ -280,20 +280,28 @@ Candidate first_guess(const Aircraft& aircraft, const Environment& env, const Tr
   if (t.kind == TrimKind::ground) {
     c.controls.throttle = t.throttle.value_or(0.0);
     c.controls.brake_left = c.controls.brake_right = 1.0;
-    // Level, wheels on the ground, springs compressed by the weight shared out evenly.
+    // Level, at the height where the gear carries the weight: bisection on the vertical
+    // acceleration between a height with every wheel in the air and one well compressed,
+    // so Newton starts on the branch of the aircraft standing on its wheels.
     c.theta = 0.0;
     c.alpha = 0.0;
-    c.altitude = env.ground_elevation_m + 1.0;
+    double lowest = 1.0;
     if (const auto* a = dynamic_cast<const Airframe*>(aircraft.forces.get());
         a && a->params().gear) {
-      double lowest = -1e9, stiffness = 0.0;
+      lowest = -1e9;
       for (const ContactPoint& p : a->params().gear->points) {
         lowest = std::max(lowest, (p.position_m - aircraft.params.mass.cg_ref_m).z());
-        stiffness += p.spring_npm;
       }
-      const double weight = aircraft.params.mass.mass_kg * units::g0;
-      c.altitude = env.ground_elevation_m + lowest - (stiffness > 0.0 ? weight / stiffness : 0.0);
     }
+    double above = env.ground_elevation_m + lowest + 0.5,
+           below = env.ground_elevation_m + lowest - 0.5;
+    for (int i = 0; i < 60 && above - below > 1e-6; ++i) {
+      c.altitude = 0.5 * (above + below);
+      const Evaluated e = evaluate(aircraft, env, t, c);
+      const double a_down = (e.motion.condition.r_nb * e.motion.rates.v_b_dot_mps2).z();
+      (a_down > 0.0 ? above : below) = c.altitude;  // still falling: the rest is lower
+    }
+    c.altitude = 0.5 * (above + below);
     return c;
   }
   double cl_needed = 0.5;
@@ -342,7 +350,14 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
     f_scale[i] = typical_residual(static_cast<std::size_t>(i), f, target);
   }
   const Residual residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
-    const Evaluated e = evaluate(aircraft, env, target, from_vector(f, base, x));
+    const Candidate c = from_vector(f, base, x);
+    // An aircraft resting on its wheels is within a few degrees of level; attitudes far
+    // from that (standing on the nose or a wing tip) are other equilibria of the contact
+    // model, kept out of the search as points it may not step to.
+    if (target.kind == TrimKind::ground && (std::abs(c.theta) > 0.35 || std::abs(c.phi) > 0.35)) {
+      return false;
+    }
+    const Evaluated e = evaluate(aircraft, env, target, c);
     residuals(f, target, e, r);
     return r.allFinite();
   };

@@ -96,3 +96,53 @@ TEST_CASE("a trimmed F-16 with its CG forward (statically stable) holds for 60 s
   CHECK(alt < 1.0);
   CHECK(speed < 0.1);
 }
+
+TEST_CASE("a coordinated turn banks to the angle the turn rate needs and pulls 1/cos(phi) g") {
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.kind = TrimKind::turn;
+  target.airspeed_mps = 50.0;
+  target.altitude_m = 1000.0;
+  target.turn_rate_radps = 6.0 * units::deg;  // a rate-two turn
+  const TrimResult r = trim(c172, target);
+  REQUIRE_MESSAGE(r.converged, r.message);
+  // Level coordinated turn: tan(phi) = V psi_dot / g (Stevens & Lewis 3.6, small alpha
+  // and gamma = 0), lift = W / cos(phi).
+  const double g = 9.80665;
+  CHECK(std::abs(r.phi_rad - std::atan(target.airspeed_mps * target.turn_rate_radps / g)) <
+        0.5 * units::deg);
+  CHECK(std::abs(r.beta_rad) < 1e-12);
+  const double weight = c172.params.mass.mass_kg * g;
+  CHECK(r.lift_n + r.thrust_n * std::sin(r.alpha_rad) ==
+        doctest::Approx(weight / std::cos(r.phi_rad)).epsilon(0.01));
+}
+
+TEST_CASE("with the throttle fixed the trim finds the climb angle the excess power gives") {
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.airspeed_mps = 40.0;
+  target.altitude_m = 500.0;
+  target.throttle = 1.0;
+  const TrimResult r = trim(c172, target);
+  REQUIRE_MESSAGE(r.converged, r.message);
+  // Along the flight path: T cos(alpha) - D = W sin(gamma) (thesis eq. 6.18, alpha_T = 0).
+  const double weight = c172.params.mass.mass_kg * 9.80665;
+  CHECK(r.gamma_rad > 0.0);
+  CHECK(std::sin(r.gamma_rad) ==
+        doctest::Approx((r.thrust_n * std::cos(r.alpha_rad) - r.drag_n) / weight).epsilon(0.03));
+}
+
+TEST_CASE("resting on the gear, the wheels carry the weight and the aircraft does not move") {
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.kind = TrimKind::ground;
+  target.ground_elevation_m = 237.0;
+  const TrimResult r = trim(c172, target);
+  REQUIRE_MESSAGE(r.converged, r.message);
+  Simulation sim(c172.params, c172.forces, r.initial, {{0, 0, 0}, {}, 237.0}, r.controls);
+  sim.set_state(0.0, r.state, r.model_x);
+  const double h0 = sim.state().position.alt_m;
+  sim.advance_to(5.0, r.controls);
+  CHECK(std::abs(sim.state().position.alt_m - h0) < 1e-3);  // no settling: it was at rest
+  CHECK(sim.state().position.alt_m - 237.0 < 2.0);          // on the ground, not above it
+}
