@@ -192,6 +192,8 @@ int run(const RunOptions& o) {
   for (const Event& e : events_between(sc, -1.0, 0.0)) sim.apply(e);
 
   std::vector<double> row, compute_s;
+  std::vector<comms::maestro::Target> targets;  // reused: no allocation in the frame loop
+  targets.reserve(6);
   std::string stop_reason = "end of scenario";
   bool parking = false;
   double max_speed = 0.0;
@@ -220,7 +222,7 @@ int run(const RunOptions& o) {
     const FrameOutput& f = sim.frame(controls);
     if (maestro) {
       maestro->service();
-      std::vector<comms::maestro::Target> targets;
+      targets.clear();
       for (const std::uint16_t q : f.maestro_targets) {
         if (const auto target = comms::maestro::Target::try_pulse_us(q / 4.0))
           targets.push_back(*target);
