@@ -5,13 +5,13 @@
 // The translation is from the neutral pose, the rotation about the upper platform centre;
 // numbers are metres and radians unless suffixed ("5deg", "2ft").
 #include <fmt/core.h>
-#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,18 +38,18 @@ struct IkOptions {
   int grid = 21;
 };
 
-std::string json_number(double v, int digits = 9) {
-  return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : "null";
+using Json = nlohmann::ordered_json;  // keys in the order a reader expects them
+
+// A number that is not finite (an unreachable leg has no length) is null in JSON.
+Json number(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
 }
 
-std::string json_vector(const Eigen::Vector3d& v) {
-  return fmt::format("[{}, {}, {}]", json_number(v.x()), json_number(v.y()), json_number(v.z()));
-}
-
-std::string json_joints(const pf::Joints& joints) {
-  std::vector<std::string> items;
-  for (const Eigen::Vector3d& j : joints) items.push_back(json_vector(j));
-  return fmt::format("[{}]", fmt::join(items, ", "));
+Json json_joints(const pf::Joints& joints) {
+  Json items = Json::array();
+  for (const Eigen::Vector3d& j : joints)
+    items.push_back({number(j.x()), number(j.y()), number(j.z())});
+  return items;
 }
 
 // The pose as the user wrote it: offsets from neutral.
@@ -62,13 +62,13 @@ Offsets offsets_of(const pf::Geometry& g, const pf::Pose& p) {
   return {pf::displacement_from_neutral(g, p), p.roll_rad, p.pitch_rad, p.yaw_rad};
 }
 
-std::string json_offsets(const Offsets& o) {
-  return fmt::format(
-      "{{\"x_m\": {}, \"y_m\": {}, \"z_m\": {}, \"roll_deg\": {}, \"pitch_deg\": {}, "
-      "\"yaw_deg\": {}}}",
-      json_number(o.d_m.x()), json_number(o.d_m.y()), json_number(o.d_m.z()),
-      json_number(units::to_deg(o.roll_rad)), json_number(units::to_deg(o.pitch_rad)),
-      json_number(units::to_deg(o.yaw_rad)));
+Json json_offsets(const Offsets& o) {
+  return {{"x_m", number(o.d_m.x())},
+          {"y_m", number(o.d_m.y())},
+          {"z_m", number(o.d_m.z())},
+          {"roll_deg", number(units::to_deg(o.roll_rad))},
+          {"pitch_deg", number(units::to_deg(o.pitch_rad))},
+          {"yaw_deg", number(units::to_deg(o.yaw_rad))}};
 }
 
 std::string text_offsets(const Offsets& o) {
@@ -171,25 +171,29 @@ int run_pose(const IkOptions& o, const pf::Geometry& g) {
   if (!o.draw_file.empty()) draw_svg(o.draw_file, g, limited.pose, limited_ik);
 
   if (o.format == "json") {
-    std::vector<std::string> legs, servos;
-    for (double l : f.ik.leg_lengths_m) legs.push_back(json_number(l));
+    Json legs = Json::array(), servos = Json::array();
+    for (double l : f.ik.leg_lengths_m) legs.push_back(number(l));
     if (rotary) {
-      for (double a : f.ik.servo_angles_rad) servos.push_back(json_number(units::to_deg(a)));
+      for (double a : f.ik.servo_angles_rad) servos.push_back(number(units::to_deg(a)));
     }
-    fmt::print(
-        "{{\n  \"platform\": \"{}\",\n  \"actuator_type\": \"{}\",\n"
-        "  \"neutral_height_m\": {},\n  \"pose\": {},\n  \"leg_lengths_m\": [{}],\n"
-        "  \"servo_angles_deg\": [{}],\n  \"maestro_targets\": [{}],\n"
-        "  \"jacobian_det\": {},\n  \"condition_number\": {},\n  \"feasible\": {},\n"
-        "  \"within_limits\": {},\n  \"reachable\": {},\n  \"well_conditioned\": {},\n"
-        "  \"limited\": {},\n  \"limited_pose\": {},\n  \"base_joints_m\": {},\n"
-        "  \"platform_joints_m\": {}\n}}\n",
-        g.name, rotary ? "rotary_servo" : "linear", json_number(g.neutral_height_m),
-        json_offsets(offsets_of(g, pose)), fmt::join(legs, ", "), fmt::join(servos, ", "),
-        fmt::join(targets, ", "), json_number(det), json_number(kappa), f.feasible(),
-        f.within_limits, f.reachable, f.well_conditioned, limited.limited,
-        json_offsets(offsets_of(g, limited.pose)), json_joints(g.base_w_m),
-        f.finite ? json_joints(f.ik.platform_w_m) : "null");
+    const Json j = {{"platform", g.name},
+                    {"actuator_type", rotary ? "rotary_servo" : "linear"},
+                    {"neutral_height_m", number(g.neutral_height_m)},
+                    {"pose", json_offsets(offsets_of(g, pose))},
+                    {"leg_lengths_m", legs},
+                    {"servo_angles_deg", servos},
+                    {"maestro_targets", targets},
+                    {"jacobian_det", number(det)},
+                    {"condition_number", number(kappa)},
+                    {"feasible", f.feasible()},
+                    {"within_limits", f.within_limits},
+                    {"reachable", f.reachable},
+                    {"well_conditioned", f.well_conditioned},
+                    {"limited", limited.limited},
+                    {"limited_pose", json_offsets(offsets_of(g, limited.pose))},
+                    {"base_joints_m", json_joints(g.base_w_m)},
+                    {"platform_joints_m", f.finite ? json_joints(f.ik.platform_w_m) : Json()}};
+    fmt::print("{}\n", j.dump(2));
     return 0;
   }
 
@@ -225,31 +229,28 @@ int run_workspace(const IkOptions& o, const pf::Geometry& g) {
   const pf::WorkspaceReport r = pf::analyse_workspace(g, o.grid);
   auto shown = [](std::size_t axis, double v) { return axis < 3 ? v : units::to_deg(v); };
   if (o.format == "json") {
-    std::vector<std::string> axes;
+    Json axes = Json::object();
     for (std::size_t a = 0; a < 6; ++a) {
-      const char* unit = a < 3 ? "m" : "deg";
-      axes.push_back(fmt::format("\"{}\": {{\"negative_{}\": {}, \"positive_{}\": {}}}",
-                                 pf::kAxisNames[a], unit,
-                                 json_number(shown(a, r.single_axis[a].negative), 6), unit,
-                                 json_number(shown(a, r.single_axis[a].positive), 6)));
+      const std::string unit = a < 3 ? "m" : "deg";
+      axes[pf::kAxisNames[a]] = {{"negative_" + unit, number(shown(a, r.single_axis[a].negative))},
+                                 {"positive_" + unit, number(shown(a, r.single_axis[a].positive))}};
     }
-    auto sweep = [](const pf::Sweep& s, const char* unit) {
-      return fmt::format(
-          "{{\"samples\": {}, \"feasible_samples\": {}, \"box_volume_{}\": {}, "
-          "\"feasible_volume_{}\": {}, \"min_condition_number\": {}, "
-          "\"max_condition_number\": {}}}",
-          s.samples, s.feasible_samples, unit, json_number(s.box_volume, 6), unit,
-          json_number(s.feasible_volume, 6), json_number(s.min_condition_number, 6),
-          json_number(s.max_condition_number, 6));
+    auto sweep = [](const pf::Sweep& s, const std::string& unit) {
+      return Json{{"samples", s.samples},
+                  {"feasible_samples", s.feasible_samples},
+                  {"box_volume_" + unit, number(s.box_volume)},
+                  {"feasible_volume_" + unit, number(s.feasible_volume)},
+                  {"min_condition_number", number(s.min_condition_number)},
+                  {"max_condition_number", number(s.max_condition_number)}};
     };
-    fmt::print(
-        "{{\n  \"platform\": \"{}\",\n  \"neutral_height_m\": {},\n"
-        "  \"neutral_condition_number\": {},\n  \"single_axis\": {{{}}},\n"
-        "  \"combined_fraction\": {},\n  \"translation_sweep\": {},\n  \"rotation_sweep\": "
-        "{}\n}}\n",
-        g.name, json_number(g.neutral_height_m), json_number(r.neutral_condition_number, 6),
-        fmt::join(axes, ", "), json_number(r.combined_fraction, 6), sweep(r.translation, "m3"),
-        sweep(r.rotation, "rad3"));
+    const Json j = {{"platform", g.name},
+                    {"neutral_height_m", number(g.neutral_height_m)},
+                    {"neutral_condition_number", number(r.neutral_condition_number)},
+                    {"single_axis", axes},
+                    {"combined_fraction", number(r.combined_fraction)},
+                    {"translation_sweep", sweep(r.translation, "m3")},
+                    {"rotation_sweep", sweep(r.rotation, "rad3")}};
+    fmt::print("{}\n", j.dump(2));
     return 0;
   }
   fmt::print("platform: {} ({})\n", g.name, o.platform_file);
