@@ -8,8 +8,9 @@
 # Differences from JSBSim, stated: no stall hysteresis (CLwbh uses its unstalled column),
 # free-stream qbar for Cmde and Cndr (JSBSim adds the propeller's induced velocity), no
 # helical-tip-Mach correction of C_T and C_P (tip Mach stays below its 0.85 breakpoint),
-# a constant-torque engine instead of JSBSim's manifold-pressure model, flaps as a first-order
-# lag instead of JSBSim's kinematic traverse.
+# no manifold-pressure lag (JSBSim: 1 s), no engine start or stop (the engine always runs,
+# at the mixture given below), flaps as a first-order lag instead of JSBSim's kinematic
+# traverse.
 name: Cessna 172P (JSBSim c172p)
 earth:
   model: wgs84
@@ -256,9 +257,31 @@ propulsion:
   engines:
     - name: Lycoming IO-320 with 75 in fixed-pitch propeller
       type: piston
-      max_power_w: 119312.0   # 160 hp
-      rated_rpm: 2700
-      min_throttle: 0.1   # JSBSim minthrottle
+      rated_rpm: 2700   # maxrpm
+      # JSBSim's FGPiston engine with eng_io320.xml's values; the keys that file does not
+      # set take FGPiston's defaults (marked 'default'). eng_io320.xml's maxhp (160) and
+      # minthrottle (0.1) do not enter the model: FGPiston derives its fuel consumption
+      # from maxhp only when no bsfc is given, and its intake model uses the throttle
+      # position itself. With bsfc 0.32 the engine gives about 216 hp at 2700 rpm at sea
+      # level, full throttle and mixture 1 (tests/aircraft/test_propulsion.cpp).
+      manifold_pressure_engine:
+        displacement_in3: 320.0
+        stroke_in: 4.375   # default
+        compression_ratio: 8.5   # default
+        volumetric_efficiency: 0.85   # default
+        bsfc_lb_per_hp_h: 0.32
+        max_manifold_pressure_inhg: 28.5   # maxmp
+        min_manifold_pressure_inhg: 10.0   # minmp
+        idle_rpm: 550
+        peak_mean_piston_speed_fps: 100.0   # default
+        static_fmep_pa: 46500.0   # default
+        dynamic_fmep_pa_per_mps: 18400.0   # default
+        static_friction_hp: 1.5   # default
+        ram_air_factor: 1.0   # default
+        mixture: 1.0   # full rich, as JSBSim sets it for a running engine
+        mixture_efficiency:   # FGPiston's default MIXTURE table
+          fuel_air_ratio: [0.05, 0.05137, 0.05179, 0.0543, 0.05842, 0.06312, 0.06942, 0.07786, 0.08845, 0.0927, 0.1012, 0.11455, 0.12158, 0.12435, 0.125]
+          efficiency: [0.0, 0.00862, 0.21552, 0.48276, 0.7069, 0.83621, 0.93103, 1.0, 1.0, 0.98276, 0.93103, 0.72414, 0.4569, 0.23276, 0.0]
       thrust_line:   # JSBSim thruster location (-37.7, 0, 26.6) in, orient 0, 0, 0
         position_m: [0.95758, 0.00000, -0.67564]
         pitch_angle_deg: 0.0

@@ -66,11 +66,9 @@ TEST_CASE("the C172P and the SportStar stand still on their brakes: -g, no creep
   }
 }
 
-// Not yet met: the model rolls about 380-400 m (flaps 0 or 10), 15-20 % beyond the range;
-// its constant-torque engine gives about 1.5 kN of static thrust. Skipped, not deleted, so
-// that the requirement stays visible; run it with --no-skip.
-TEST_CASE("the C172P at 2400 lb, sea level ISA, full power reaches 55 KIAS in 230-330 m" *
-          doctest::skip()) {
+// The engine is JSBSim's IO-320 model (about 2.1 kN of static thrust at about 2540 rpm);
+// the roll is the pilot's handbook's to within the stated range.
+TEST_CASE("the C172P at 2400 lb, sea level ISA, full power reaches 55 KIAS in 230-330 m") {
   Aircraft c172 = load("c172p");
   c172.params.mass.mass_kg = 2400.0 * units::lbm;
   // A flat Earth at sea level: a 300 m roll does not feel the Earth's curvature.

@@ -1,6 +1,7 @@
 // Engines against their defining laws: the Stevens & Lewis power lag (its rules and the
-// exponential it gives above 50 %), the F-16 thrust tables as printed, and the propeller
-// relations T = C_T rho n^2 D^4, Q = C_P rho n^2 D^5 / 2 pi with torque balance.
+// exponential it gives above 50 %), the F-16 thrust tables as printed, the propeller
+// relations T = C_T rho n^2 D^4, Q = C_P rho n^2 D^5 / 2 pi with torque balance, the
+// IO-320 against JSBSim's FGPiston equations worked by hand, and the constant-torque engine.
 #include "aircraft/propulsion.hpp"
 
 #include <doctest/doctest.h>
@@ -107,32 +108,83 @@ TEST_CASE("bad engine data names file, line and key") {
 namespace {
 
 const std::string c172_file = std::string(AW_SOURCE_DIR) + "/data/aircraft/c172p.yaml";
+const std::string sportstar_file = std::string(AW_SOURCE_DIR) + "/data/aircraft/sportstar.yaml";
 
-PistonEngineParams c172_engine() {
-  const auto root = aw::YamlMap::load_file(c172_file);
+PistonEngineParams piston_of(const std::string& file) {
+  const auto root = aw::YamlMap::load_file(file);
   return read_propulsion_params(root.map("propulsion")).pistons.at(0);
 }
 
+PistonEngineParams c172_engine() {
+  return piston_of(c172_file);
+}
+
+constexpr double inhg = 3386.389;  // Pa
+constexpr double hp = 745.69987;   // W
+
+double rpm(double omega) {
+  return omega * 60.0 / (2.0 * std::numbers::pi);
+}
+double radps(double revs_per_min) {
+  return revs_per_min * 2.0 * std::numbers::pi / 60.0;
+}
+
+AirState sea_level() {
+  return AirState{};
+}  // ISA: 1.225 kg/m^3, 101325 Pa, 288.15 K
+
 }  // namespace
 
-TEST_CASE("static propeller: torque balance and thrust in closed form from the table ends") {
+TEST_CASE("the IO-320's intake meets JSBSim's two calibration points exactly") {
+  // FGPiston sizes the airbox so that full throttle at the rated 2700 rpm and the
+  // reference pressure 101320.73 Pa gives maxmp (28.5 inHg), and the throttle so that a
+  // closed throttle at the idle 550 rpm gives minmp (10 inHg); MAP scales with p_ram.
+  const PistonEngineParams e = c172_engine();
+  REQUIRE(e.manifold);
+  const ManifoldPressureEngineParams& m = *e.manifold;
+  AirState reference = sea_level();
+  reference.pressure_pa = manifold_reference_pressure_pa;
+  CHECK(manifold_pressure_pa(m, 1.0, reference, 0.0, radps(2700.0)) ==
+        doctest::Approx(28.5 * inhg).epsilon(1e-12));
+  CHECK(manifold_pressure_pa(m, 0.0, reference, 0.0, radps(550.0)) ==
+        doctest::Approx(10.0 * inhg).epsilon(1e-12));
+  // Twice the ambient pressure, twice the manifold pressure.
+  AirState dense = reference;
+  dense.pressure_pa *= 2.0;
+  CHECK(manifold_pressure_pa(m, 0.3, dense, 0.0, radps(1800.0)) ==
+        doctest::Approx(2.0 * manifold_pressure_pa(m, 0.3, reference, 0.0, radps(1800.0))));
+  // Ram pressure adds to the ambient pressure at the intake.
+  CHECK(manifold_pressure_pa(m, 1.0, reference, 500.0, radps(2700.0)) ==
+        doctest::Approx(28.5 * inhg * (manifold_reference_pressure_pa + 500.0) /
+                        manifold_reference_pressure_pa));
+}
+
+TEST_CASE("the IO-320 at full throttle, sea level: JSBSim's FGPiston power, computed by hand") {
+  // FGPiston's chain for eng_io320.xml (bsfc 0.32 lb/hp/h, 320 in^3) and its defaults,
+  // evaluated by hand at 101325 Pa, 288.15 K, mixture 1 (phi = 1.3, fuel/air 0.08844,
+  // mixture efficiency 1), no ram:
+  //   2700 rpm: MAP 28.501 inHg, indicated 253.64 hp, pumping + friction -37.12 hp -> 216.52 hp
+  //   2300 rpm: MAP 28.703 inHg, indicated 217.55 hp, pumping + friction -27.87 hp -> 189.68 hp
+  // (JSBSim's R_air = 287.3 J/kg/K against ISA's 287.05 makes its air 0.09 % thinner; the
+  // tolerance covers that.) The rated 160 hp is not what this model gives: FGPiston uses
+  // maxhp only to derive a bsfc when the file gives none, and eng_io320.xml gives 0.32.
+  const PistonEngineParams e = c172_engine();
+  const AirState air = sea_level();
+  CHECK(piston_shaft_power_w(e, 1.0, air, 0.0, radps(2700.0)) ==
+        doctest::Approx(216.52 * hp).epsilon(2e-3));
+  CHECK(piston_shaft_power_w(e, 1.0, air, 0.0, radps(2300.0)) ==
+        doctest::Approx(189.68 * hp).epsilon(2e-3));
+  CHECK(piston_shaft_power_w(e, 1.0, air, 0.0, radps(2700.0)) > 160.0 * hp);
+  // Closed throttle at 550 rpm: MAP 10.0 inHg, 13.08 hp indicated, -4.56 hp -> 8.53 hp.
+  CHECK(piston_shaft_power_w(e, 0.0, air, 0.0, radps(550.0)) ==
+        doctest::Approx(8.53 * hp).epsilon(5e-3));
+}
+
+TEST_CASE("static propeller: the torque balance speed, and T = C_T(0) rho n^2 D^4 there") {
   // At V = 0 the advance ratio is 0: C_T = 0.073 and C_P = 0.066 (prop_75in2f.xml, J = 0).
-  // Full throttle at sea level, constant torque Q = P_max / omega_rated; balance with
-  // Q = C_P rho n^2 D^5 / (2 pi) gives n; then T = C_T rho n^2 D^4.
   const PistonEngineParams e = c172_engine();
   const double rho = 1.225;
   const double d = 75.0 * units::inch;
-  CHECK(e.max_power_w == doctest::Approx(160.0 * 745.69987));  // 160 hp
-  CHECK(e.rated_speed_radps == doctest::Approx(2700.0 * 2.0 * std::numbers::pi / 60.0));
-  const double q_engine = e.max_power_w / e.rated_speed_radps;
-  const double n2 = q_engine * 2.0 * std::numbers::pi / (0.066 * rho * std::pow(d, 5));
-  const double omega = 2.0 * std::numbers::pi * std::sqrt(n2);
-  const PropellerOutput at = piston_propeller(e, 1.0, rho, 0.0, omega);
-  CHECK(at.engine_torque_nm == doctest::Approx(q_engine));
-  CHECK(at.speed_rate_radps2 ==
-        doctest::Approx(0.0).epsilon(1e-9).scale(q_engine / e.propeller.inertia_kgm2));
-  CHECK(at.thrust_n == doctest::Approx(0.073 * rho * n2 * std::pow(d, 4)));
-  // The model's own equilibrium search finds the same speed.
   const auto root = aw::YamlMap::load_file(c172_file);
   const auto cg = root.map("mass").array<3>("cg_m");
   const Airframe c172(read_airframe_params(root, {cg[0], cg[1], cg[2]}));
@@ -140,16 +192,110 @@ TEST_CASE("static propeller: torque balance and thrust in closed form from the t
   ControlInputs u;
   u.throttle = 1.0;
   c172.initial_state_at(FlightCondition{}, u, x);
-  CHECK(x[c172.propeller_state(0)] == doctest::Approx(omega).epsilon(1e-9));
+  const double omega = x[c172.propeller_state(0)];
+  const double n = omega / (2.0 * std::numbers::pi);
+  // Power absorbed by the propeller equals the engine's shaft power ...
+  CHECK(0.066 * rho * n * n * n * std::pow(d, 5) ==
+        doctest::Approx(piston_shaft_power_w(e, 1.0, sea_level(), 0.0, omega)).epsilon(1e-9));
+  // ... and the thrust is C_T(0) rho n^2 D^4.
+  const PropellerOutput at = piston_propeller(e, 1.0, rho, 0.0, omega);
+  CHECK(at.thrust_n == doctest::Approx(0.073 * rho * n * n * std::pow(d, 4)));
+  // The same balance solved by hand from the power chain above: 2538 rpm, 2107 N (a C172P
+  // makes 2280-2400 rpm static; JSBSim's model, with its 216 hp, turns faster).
+  CHECK(rpm(omega) == doctest::Approx(2538.0).epsilon(2e-3));
+  CHECK(at.thrust_n == doctest::Approx(2107.0).epsilon(4e-3));
+}
+
+TEST_CASE("the IO-320's power rises with throttle and speed, falls with altitude") {
+  const PistonEngineParams e = c172_engine();
+  const AirState sl = sea_level();
+  double previous = -1e9;
+  for (double t = 0.0; t <= 1.0; t += 0.125) {
+    const double p = piston_shaft_power_w(e, t, sl, 0.0, radps(2400.0));
+    CHECK(p > previous);
+    previous = p;
+  }
+  CHECK(piston_shaft_power_w(e, 1.0, sl, 0.0, radps(2000.0)) <
+        piston_shaft_power_w(e, 1.0, sl, 0.0, radps(2600.0)));
+  // 8000 ft ISA, mixture left at its sea-level setting: less power.
+  const AirState high = isa_air_of_density(0.96287);
+  CHECK(piston_shaft_power_w(e, 1.0, high, 0.0, radps(2400.0)) <
+        0.85 * piston_shaft_power_w(e, 1.0, sl, 0.0, radps(2400.0)));
+  // A NaN throttle is a closed throttle; the torque is finite at standstill.
+  CHECK(piston_shaft_power_w(e, std::nan(""), sl, 0.0, radps(1000.0)) ==
+        doctest::Approx(piston_shaft_power_w(e, 0.0, sl, 0.0, radps(1000.0))));
+  const PropellerOutput rest = piston_propeller(e, 1.0, sl, 0.0, 0.0);
+  CHECK(std::isfinite(rest.engine_torque_nm));
+  CHECK(rest.engine_torque_nm ==
+        doctest::Approx(piston_shaft_power_w(e, 1.0, sl, 0.0, radps(550.0)) / radps(550.0)));
+  CHECK(rest.speed_rate_radps2 > 0.0);
+}
+
+TEST_CASE("air of a given density: the ISA troposphere's pressure and temperature") {
+  // U.S. Standard Atmosphere 1976 at 3000 m geopotential: 70121 Pa, 268.65 K, 0.90925 kg/m^3.
+  const AirState a = isa_air_of_density(0.909254);
+  CHECK(a.pressure_pa == doctest::Approx(70121.1).epsilon(1e-4));
+  CHECK(a.temperature_k == doctest::Approx(268.65).epsilon(1e-4));
+  const AirState sl = isa_air_of_density(1.225);
+  CHECK(sl.pressure_pa == doctest::Approx(101325.0).epsilon(1e-6));
+}
+
+TEST_CASE("a bad manifold-pressure engine is rejected with file, line and key") {
+  const std::string good = R"(engines:
+  - name: x
+    type: piston
+    rated_rpm: 2700
+    thrust_line: {position_m: [0, 0, 0], pitch_angle_deg: 0, yaw_angle_deg: 0}
+    manifold_pressure_engine:
+      displacement_in3: 320.0
+      stroke_in: 4.375
+      compression_ratio: 8.5
+      volumetric_efficiency: 0.85
+      bsfc_lb_per_hp_h: 0.32
+      max_manifold_pressure_inhg: 28.5
+      min_manifold_pressure_inhg: MINMP
+      idle_rpm: 550
+      peak_mean_piston_speed_fps: 100.0
+      static_fmep_pa: 46500.0
+      dynamic_fmep_pa_per_mps: 18400.0
+      static_friction_hp: 1.5
+      ram_air_factor: 1.0
+      mixture: 1.0
+      mixture_efficiency: {fuel_air_ratio: [0.05, 0.125], efficiency: [1, 1]}
+    propeller:
+      diameter_m: 1.9
+      inertia_kgm2: 2.0
+      sense: 1
+      advance_ratio: [0, 1]
+      thrust_coefficient: [0.07, 0.0]
+      power_coefficient: [0.06, 0.02]
+)";
+  auto with = [&](const std::string& minmp) {
+    std::string text = good;
+    text.replace(text.find("MINMP"), 5, minmp);
+    return aw::YamlMap::load_string(text, "engine.yaml");
+  };
+  CHECK(read_propulsion_params(with("10.0")).pistons.at(0).manifold.has_value());
+  CHECK_THROWS_WITH_AS(read_propulsion_params(with("30.0")), doctest::Contains("engine.yaml:13: "),
+                       aw::YamlError);
+  CHECK_THROWS_WITH_AS(
+      read_propulsion_params(with("28.5")),
+      doctest::Contains("min_manifold_pressure_inhg: must be below max_manifold_pressure_inhg"),
+      aw::YamlError);
+  CHECK_THROWS_WITH_AS(read_propulsion_params(with("10.0\n      carburettor_heat: 1")),
+                       doctest::Contains("carburettor_heat"), aw::YamlError);
 }
 
 TEST_CASE("propeller spin-up from rest follows omega_inf tanh(t sqrt(Q k) / I)") {
-  // At V = 0, I dw/dt = Q - k w^2 with k = C_P rho D^5 / (8 pi^3): a Riccati equation.
-  const PistonEngineParams e = c172_engine();
+  // The SportStar's constant-torque engine. At V = 0, I dw/dt = Q - k w^2 with
+  // k = C_P(0) rho D^5 / (8 pi^3): a Riccati equation.
+  const PistonEngineParams e = piston_of(sportstar_file);
+  REQUIRE(!e.manifold);
   const double rho = 1.225;
   const double d = e.propeller.diameter_m;
   const double q = piston_propeller(e, 1.0, rho, 0.0, 0.0).engine_torque_nm;
-  const double k = 0.066 * rho * std::pow(d, 5) / (8.0 * std::pow(std::numbers::pi, 3));
+  const double k = e.propeller.power_coefficient(0.0) * rho * std::pow(d, 5) /
+                   (8.0 * std::pow(std::numbers::pi, 3));
   const double inertia = e.propeller.inertia_kgm2;
   double w = 0.0;
   const double dt = 1e-4;
@@ -163,14 +309,15 @@ TEST_CASE("propeller spin-up from rest follows omega_inf tanh(t sqrt(Q k) / I)")
   CHECK(w == doctest::Approx(w_inf * std::tanh(0.5 * std::sqrt(q * k) / inertia)).epsilon(1e-6));
 }
 
-TEST_CASE("engine power falls with density by the Gagg-Ferrar law and rises with throttle") {
-  const PistonEngineParams e = c172_engine();
+TEST_CASE("constant-torque engine: power falls with density by the Gagg-Ferrar law") {
+  const PistonEngineParams e = piston_of(sportstar_file);
   const double rated = e.rated_speed_radps;
   const double full = piston_shaft_power_w(e, 1.0, 1.225, rated);
-  CHECK(full == doctest::Approx(160.0 * 745.69987));
+  CHECK(full == doctest::Approx(73500.0));  // the Rotax 912's 100 hp in the file
   CHECK(piston_shaft_power_w(e, 1.0, 0.6125, rated) / full == doctest::Approx(0.5 - 0.5 / 7.55));
-  CHECK(piston_shaft_power_w(e, 0.0, 1.225, rated) / full == doctest::Approx(0.1));
-  CHECK(piston_shaft_power_w(e, std::nan(""), 1.225, rated) / full == doctest::Approx(0.1));
+  CHECK(piston_shaft_power_w(e, 0.0, 1.225, rated) / full == doctest::Approx(e.min_throttle));
+  CHECK(piston_shaft_power_w(e, std::nan(""), 1.225, rated) / full ==
+        doctest::Approx(e.min_throttle));
 }
 
 TEST_CASE("a clockwise propeller rolls the airframe left and carries I omega along the shaft") {
