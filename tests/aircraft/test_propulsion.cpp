@@ -206,6 +206,39 @@ TEST_CASE("static propeller: the torque balance speed, and T = C_T(0) rho n^2 D^
   CHECK(at.thrust_n == doctest::Approx(2107.0).epsilon(4e-3));
 }
 
+TEST_CASE("at 28 m/s the balance holds with C_T and C_P interpolated by hand at J") {
+  // The take-off's end: 28 m/s along the shaft. J falls between the 0.3 and 0.4 rows of
+  // prop_75in2f.xml: C_T 0.071 -> 0.069, C_P 0.066 -> 0.060.
+  const PistonEngineParams e = c172_engine();
+  const double rho = 1.225;
+  const double d = 75.0 * units::inch;
+  const double v = 28.0;
+  const auto root = aw::YamlMap::load_file(c172_file);
+  const auto cg = root.map("mass").array<3>("cg_m");
+  const Airframe c172(read_airframe_params(root, {cg[0], cg[1], cg[2]}));
+  std::vector<double> x(c172.state_size());
+  ControlInputs u;
+  u.throttle = 1.0;
+  FlightCondition fc;
+  fc.v_air_b_mps = Eigen::Vector3d(v, 0.0, 0.0);
+  c172.initial_state_at(fc, u, x);
+  const double omega = x[c172.propeller_state(0)];
+  const double n = omega / (2.0 * std::numbers::pi);
+  const double j = v / (n * d);
+  REQUIRE(j > 0.3);
+  REQUIRE(j < 0.4);
+  const double ct = 0.071 + (j - 0.3) / 0.1 * (0.069 - 0.071);
+  const double cp = 0.066 + (j - 0.3) / 0.1 * (0.060 - 0.066);
+  CHECK(cp * rho * n * n * n * std::pow(d, 5) ==
+        doctest::Approx(piston_shaft_power_w(e, 1.0, sea_level(), v, omega)).epsilon(1e-9));
+  const PropellerOutput at = piston_propeller(e, 1.0, rho, v, omega);
+  CHECK(at.thrust_n == doctest::Approx(ct * rho * n * n * std::pow(d, 4)));
+  CHECK(at.advance_ratio == doctest::Approx(j));
+  // Faster than static (C_P falls with J), and the thrust stays near its static value.
+  CHECK(rpm(omega) > 2538.0);
+  CHECK(at.thrust_n == doctest::Approx(2107.0).epsilon(0.03));
+}
+
 TEST_CASE("the IO-320's power rises with throttle and speed, falls with altitude") {
   const PistonEngineParams e = c172_engine();
   const AirState sl = sea_level();
