@@ -123,6 +123,18 @@ AirState isa_air_of_density(double density) {
   return air;
 }
 
+namespace {
+
+// The constant-torque engine needs only the density; spare it the two powers.
+AirState air_for(const PistonEngineParams& p, double density) {
+  if (p.manifold) return isa_air_of_density(density);
+  AirState air;
+  air.density_kgpm3 = density;
+  return air;
+}
+
+}  // namespace
+
 double piston_shaft_power_w(const PistonEngineParams& p, double throttle, const AirState& air,
                             double axial_speed_mps, double speed_radps) {
   const double omega = std::max(0.0, speed_radps);
@@ -138,7 +150,7 @@ double piston_shaft_power_w(const PistonEngineParams& p, double throttle, const 
 
 double piston_shaft_power_w(const PistonEngineParams& p, double throttle, double density,
                             double speed_radps) {
-  return piston_shaft_power_w(p, throttle, isa_air_of_density(density), 0.0, speed_radps);
+  return piston_shaft_power_w(p, throttle, air_for(p, density), 0.0, speed_radps);
 }
 
 PropellerOutput piston_propeller(const PistonEngineParams& p, double throttle, const AirState& air,
@@ -174,7 +186,7 @@ PropellerOutput piston_propeller(const PistonEngineParams& p, double throttle, c
 
 PropellerOutput piston_propeller(const PistonEngineParams& p, double throttle, double density,
                                  double axial_speed_mps, double speed_radps) {
-  return piston_propeller(p, throttle, isa_air_of_density(density), axial_speed_mps, speed_radps);
+  return piston_propeller(p, throttle, air_for(p, density), axial_speed_mps, speed_radps);
 }
 
 ThrustLine read_thrust_line(const YamlMap& line) {
