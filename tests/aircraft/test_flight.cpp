@@ -67,7 +67,8 @@ TEST_CASE("the C172P and the SportStar stand still on their brakes: -g, no creep
 }
 
 // The engine is JSBSim's IO-320 model (about 2.1 kN of static thrust at about 2540 rpm);
-// the roll is the pilot's handbook's to within the stated range.
+// the roll is the pilot's handbook's to within the stated range, with the handbook's
+// short-field flaps 10 and with the flaps up (JSBSim's c172p takes off with either).
 TEST_CASE("the C172P at 2400 lb, sea level ISA, full power reaches 55 KIAS in 230-330 m") {
   Aircraft c172 = load("c172p");
   c172.params.mass.mass_kg = 2400.0 * units::lbm;
@@ -75,29 +76,32 @@ TEST_CASE("the C172P at 2400 lb, sea level ISA, full power reaches 55 KIAS in 23
   c172.params.earth.model = EarthModel::flat;
   c172.params.earth.gravity_mps2 = units::g0;
   const auto& af = dynamic_cast<const Airframe&>(*c172.forces);
-  // The handbook's short-field technique: flaps 10, full power on the brakes, release.
-  ControlInputs u;
-  u.throttle = 1.0;
-  u.flaps_deg = 10.0;
-  ControlInputs hold = u;
-  hold.brake_left = hold.brake_right = 1.0;
-  Simulation sim(c172.params, c172.forces, on_ground(touching_height(af.params())), {}, hold);
-  double t = 0.0;
-  for (; t < 5.0; t += frame_s) sim.advance_to(t + frame_s, hold);
-  const Eigen::Vector3d start = sim.state().position_ned_m;
-  double distance = 0.0;
-  const double t0 = t;
-  while (sim.state().airspeed_mps < 55.0 * units::kt && t < t0 + 60.0) {
-    sim.advance_to(t + frame_s, u);
-    t += frame_s;
-    distance = (sim.state().position_ned_m - start).head<2>().norm();
+  for (const double flaps_deg : {10.0, 0.0}) {
+    CAPTURE(flaps_deg);
+    // Full power on the brakes, then release.
+    ControlInputs u;
+    u.throttle = 1.0;
+    u.flaps_deg = flaps_deg;
+    ControlInputs hold = u;
+    hold.brake_left = hold.brake_right = 1.0;
+    Simulation sim(c172.params, c172.forces, on_ground(touching_height(af.params())), {}, hold);
+    double t = 0.0;
+    for (; t < 5.0; t += frame_s) sim.advance_to(t + frame_s, hold);
+    const Eigen::Vector3d start = sim.state().position_ned_m;
+    double distance = 0.0;
+    const double t0 = t;
+    while (sim.state().airspeed_mps < 55.0 * units::kt && t < t0 + 60.0) {
+      sim.advance_to(t + frame_s, u);
+      t += frame_s;
+      distance = (sim.state().position_ned_m - start).head<2>().norm();
+    }
+    const auto stats = sim.stats();
+    std::printf("C172P ground roll to 55 KIAS, flaps %.0f: %.1f m in %.1f s (%ld steps, %ld RHS)\n",
+                flaps_deg, distance, t - t0, stats.steps, stats.rhs_evaluations);
+    CHECK(sim.state().airspeed_mps >= 55.0 * units::kt);
+    CHECK(distance > 230.0);
+    CHECK(distance < 330.0);
   }
-  const auto stats = sim.stats();
-  std::printf("C172P ground roll to 55 KIAS: %.1f m in %.1f s (%ld steps, %ld RHS)\n", distance,
-              t - t0, stats.steps, stats.rhs_evaluations);
-  CHECK(sim.state().airspeed_mps >= 55.0 * units::kt);
-  CHECK(distance > 230.0);
-  CHECK(distance < 330.0);
 }
 
 TEST_CASE("symmetric aircraft, symmetric inputs: sideslip stays below 1e-9") {
