@@ -9,6 +9,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -105,6 +106,9 @@ NewtonResult solve_newton(const Residual& residual, const Eigen::VectorXd& x0,
   KINGetNumNonlinSolvIters(k, &r.iterations);
   KINGetNumFuncEvals(k, &r.residual_evaluations);
   KINGetFuncNorm(k, &r.residual_norm);
+  // KINSOL has no norm when the very first evaluation failed: the solve ended where the
+  // residual cannot be evaluated, which is as far from a root as can be.
+  if (flag == KIN_FIRST_SYSFUNC_ERR) r.residual_norm = std::numeric_limits<double>::infinity();
   r.converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK;
   r.message = data.error.empty() ? describe(flag) : "the residual threw: " + data.error;
   // A stalled step is a success only when the residual is in fact small.

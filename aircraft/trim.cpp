@@ -25,6 +25,27 @@ struct Formulation {
   bool lateral = false;           // v, p, r residuals are part of the system
 };
 
+// The controls a trim solves for, within their travel (normalised: throttle 0..1, surfaces
+// -1..1) give or take margin.
+constexpr double kTravelMargin = 1e-3;
+bool within_travel(const ControlInputs& u, double margin) {
+  return u.throttle >= -margin && u.throttle <= 1.0 + margin &&
+         std::abs(u.elevator) <= 1.0 + margin && std::abs(u.aileron) <= 1.0 + margin &&
+         std::abs(u.rudder) <= 1.0 + margin;
+}
+
+// Points of the gear pressed into the ground: a flight trim there is not a flight.
+int gear_points_on_ground(const Aircraft& aircraft, const FlightCondition& fc) {
+  const auto* airframe = dynamic_cast<const Airframe*>(aircraft.forces.get());
+  if (airframe == nullptr || !airframe->params().gear) return 0;
+  const GearParams& gear = *airframe->params().gear;
+  int n = 0;
+  for (const ContactPoint& c : gear.points) {
+    if (contact_height_m(gear, c, fc, aircraft.params.mass.cg_ref_m, 0.0) < 0.0) ++n;
+  }
+  return n;
+}
+
 Formulation formulate(const TrimTarget& t) {
   Formulation f;
   if (t.kind == TrimKind::ground) {
@@ -238,9 +259,9 @@ bool past_maximum_lift(const Aircraft& aircraft, const Environment& env, const T
   return lift_at(c.alpha + h) <= lift_at(c.alpha);
 }
 
-std::string speed_text(double v_mps) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g m/s", v_mps);
+std::string quantity_text(double v, const char* unit) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.4g %s", v, unit);
   return buf;
 }
 
@@ -248,18 +269,46 @@ std::string speed_text(double v_mps) {
 std::string explain_failure(const Aircraft& aircraft, const Environment& env, const TrimTarget& t,
                             const Candidate& c, const std::string& why) {
   if (t.kind == TrimKind::ground) return "no resting attitude on the gear (" + why + ")";
-  const std::string speed = speed_text(t.airspeed_mps);
+  const std::string speed = quantity_text(t.airspeed_mps, "m/s");
   const bool stalled = past_maximum_lift(aircraft, env, t, c);
   const auto at_limit = [](double x, double lo, double hi) {
     return x <= lo + 1e-6 || x >= hi - 1e-6;
   };
   std::string what;
-  if (!t.throttle && c.controls.throttle >= 1.0 - 1e-6) {
-    what = "throttle saturates at 1.0: " + speed +
-           (stalled ? " is below the power-on stall speed" : " needs more power than is available");
-  } else if (!t.throttle && c.controls.throttle <= 1e-6) {
-    what =
-        "throttle saturates at 0.0: the drag at " + speed + " cannot hold this flight-path angle";
+  if (const Evaluated e = evaluate(aircraft, env, t, c);
+      gear_points_on_ground(aircraft, e.motion.condition) > 0) {
+    return "the gear touches the ground at " + quantity_text(t.altitude_m, "m") + " (ground at " +
+           quantity_text(t.ground_elevation_m, "m") + "): a flight trim needs height (" + why + ")";
+  }
+  if (!t.throttle) {
+    // Where the solver stopped says little about why: the same flight at full and at idle
+    // power (gamma then free) says whether the power runs out.
+    TrimTarget full = t;
+    full.throttle = 1.0;
+    const TrimResult at_full = trim(aircraft, full);
+    if (!at_full.converged) {
+      what = "throttle saturates at 1.0: " + speed +
+             (stalled || at_full.message.find("stall") != std::string::npos
+                  ? " is below the power-on stall speed"
+                  : " cannot be flown at full power either");
+    } else if (at_full.gamma_rad < t.gamma_rad) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, " needs more power than is available (full power: %.2f deg)",
+                    at_full.gamma_rad / units::deg);
+      what = "throttle saturates at 1.0: " + speed + buf;
+    } else {
+      TrimTarget idle = t;
+      idle.throttle = 0.0;
+      const TrimResult at_idle = trim(aircraft, idle);
+      if (at_idle.converged && at_idle.gamma_rad > t.gamma_rad) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " (idle: %.2f deg)", at_idle.gamma_rad / units::deg);
+        what = "throttle saturates at 0.0: the drag at " + speed +
+               " cannot hold this flight-path angle" + buf;
+      }
+    }
+  }
+  if (!what.empty()) {
   } else if (at_limit(c.controls.elevator, -1.0, 1.0)) {
     what = "the elevator reaches its limit" +
            std::string(stalled ? ": " + speed + " is below the stall speed" : "");
@@ -357,7 +406,16 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
     if (target.kind == TrimKind::ground && (std::abs(c.theta) > 0.35 || std::abs(c.phi) > 0.35)) {
       return false;
     }
+    // Beyond a control's travel the force model clamps it, the residual stops changing
+    // with it and the Jacobian turns singular: such points are refused too, so the line
+    // search shortens a Newton step that would leave the travel (a trim at 0.77 throttle
+    // from a start at 0.5 may first step past full throttle).
+    if (target.kind != TrimKind::ground && !within_travel(c.controls, kTravelMargin)) {
+      return false;
+    }
     const Evaluated e = evaluate(aircraft, env, target, c);
+    if (target.kind != TrimKind::ground && gear_points_on_ground(aircraft, e.motion.condition) > 0)
+      return false;
     residuals(f, target, e, r);
     return r.allFinite();
   };
@@ -375,10 +433,7 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
   r.phi_rad = c.phi;
   r.controls = c.controls;
   // Controls beyond their travel are not an equilibrium the aircraft can fly.
-  const bool within_limits = c.controls.throttle >= -1e-9 && c.controls.throttle <= 1.0 + 1e-9 &&
-                             std::abs(c.controls.elevator) <= 1.0 + 1e-9 &&
-                             std::abs(c.controls.aileron) <= 1.0 + 1e-9 &&
-                             std::abs(c.controls.rudder) <= 1.0 + 1e-9;
+  const bool within_limits = within_travel(c.controls, 1e-9);
   // Near the root the finite-difference Jacobian meets the model's rounding (gear contact,
   // table kinks), and the line search may stall there: a residual this small is an
   // equilibrium all the same (1e-6 of the scale is 1e-7 m/s^2).

@@ -146,3 +146,54 @@ TEST_CASE("resting on the gear, the wheels carry the weight and the aircraft doe
   CHECK(std::abs(sim.state().position.alt_m - h0) < 1e-3);  // no settling: it was at rest
   CHECK(sim.state().position.alt_m - 237.0 < 2.0);          // on the ground, not above it
 }
+
+TEST_CASE("a climb whose throttle lies far from the first guess still trims") {
+  // Newton from the first guess's half throttle first steps past full throttle, where the
+  // clamped engine stops responding; the line search must keep it inside the travel.
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.airspeed_mps = 100.0 * units::kt;
+  target.altitude_m = 1000.0 * units::ft;
+  target.gamma_rad = 3.0 * units::deg;
+  const TrimResult r = trim(c172, target);
+  REQUIRE_MESSAGE(r.converged, r.message);
+  CHECK(r.controls.throttle > 0.5);
+  CHECK(r.controls.throttle < 1.0);
+  CHECK(r.gamma_rad == doctest::Approx(target.gamma_rad).epsilon(1e-6));
+  // The same throttle, fixed, climbs at the same angle: the two formulations agree.
+  TrimTarget fixed = target;
+  fixed.throttle = r.controls.throttle;
+  const TrimResult same = trim(c172, fixed);
+  REQUIRE_MESSAGE(same.converged, same.message);
+  CHECK(same.gamma_rad == doctest::Approx(target.gamma_rad).epsilon(1e-4));
+}
+
+TEST_CASE("a climb steeper than full power gives fails and names the throttle") {
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.airspeed_mps = 100.0 * units::kt;
+  target.altitude_m = 1000.0 * units::ft;
+  target.gamma_rad = 15.0 * units::deg;
+  const TrimResult r = trim(c172, target);
+  CHECK_FALSE(r.converged);
+  CHECK_MESSAGE(r.message.find("throttle saturates at 1.0") != std::string::npos, r.message);
+  TrimTarget full = target;
+  full.throttle = 1.0;
+  const TrimResult at_full = trim(c172, full);
+  REQUIRE_MESSAGE(at_full.converged, at_full.message);
+  CHECK(at_full.gamma_rad < target.gamma_rad);
+}
+
+TEST_CASE("a flight trim with the wheels in the runway fails and says so") {
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.kind = TrimKind::turn;
+  target.airspeed_mps = 45.0;
+  target.turn_rate_radps = 3.0 * units::deg;
+  target.altitude_m = 0.0;  // the CG at the runway's height: the gear is below it
+  target.ground_elevation_m = 0.0;
+  const TrimResult r = trim(c172, target);
+  CHECK_FALSE(r.converged);
+  CHECK_MESSAGE(r.message.find("the gear touches the ground") != std::string::npos, r.message);
+  CHECK_FALSE(r.residual_norm < 1.0);  // no small residual for a point never evaluated
+}

@@ -23,6 +23,21 @@ add_test(NAME "apps: trim below the stall speed fails and names the limit"
 set_tests_properties("apps: trim below the stall speed fails and names the limit" PROPERTIES
   PASS_REGULAR_EXPRESSION "throttle saturates at 1.0: 27.43 m/s is below the power-on stall speed.*exit=1")
 
+# The README's trim examples, exactly as written there: each converges.
+set(AW_README_TRIMS
+  "--aircraft data/aircraft/f16.yaml --airspeed 502ft/s --modes"
+  "--aircraft data/aircraft/c172p.yaml --airspeed 100kt --altitude 1000ft --gamma 3deg"
+  "--aircraft data/aircraft/c172p.yaml --airspeed 45m/s --altitude 300m --turn-rate 3deg/s")
+set(AW_README_TRIM_N 0)
+foreach(args IN LISTS AW_README_TRIMS)
+  math(EXPR AW_README_TRIM_N "${AW_README_TRIM_N} + 1")
+  separate_arguments(argv UNIX_COMMAND "${args}")
+  add_test(NAME "apps: README trim example ${AW_README_TRIM_N} converges"
+    COMMAND aeroworks trim ${argv} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("apps: README trim example ${AW_README_TRIM_N} converges" PROPERTIES
+    PASS_REGULAR_EXPRESSION ": converged\n" LABELS apps)
+endforeach()
+
 # aeroworks ik (platform inverse kinematics), run from the repository root.
 function(aw_ik_test name expected)
   add_test(NAME "apps: ik ${name}" COMMAND ${ARGN})
