@@ -52,8 +52,7 @@ void Airframe::initial_state_at(const FlightCondition& fc, const ControlInputs& 
     const PistonEngineParams& e = p_.propulsion.pistons[i];
     const double axial = fc.v_air_b_mps.dot(e.thrust_line.direction_b);
     auto net = [&](double w) {
-      return piston_propeller(e, controls.throttle, fc.air.density_kgpm3, axial, w)
-          .speed_rate_radps2;
+      return piston_propeller(e, controls.throttle, fc.air, axial, w).speed_rate_radps2;
     };
     double lo = 0.0;
     double hi = 3.0 * e.rated_speed_radps;
@@ -158,7 +157,7 @@ AirframeOutputs Airframe::outputs(const FlightCondition& fc, const ControlInputs
     const std::size_t s = piston_first_ + i;
     const Eigen::Vector3d& d = e.thrust_line.direction_b;
     const PropellerOutput prop =
-        piston_propeller(e, u.throttle, fc.air.density_kgpm3, fc.v_air_b_mps.dot(d), x[s]);
+        piston_propeller(e, u.throttle, fc.air, fc.v_air_b_mps.dot(d), x[s]);
     xdot[s] = prop.speed_rate_radps2;
     const Eigen::Vector3d f = prop.thrust_n * d;
     total.force_b_n += f;
