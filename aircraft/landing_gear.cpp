@@ -71,19 +71,23 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
   return out;
 }
 
+RunwayParams read_runway_params(const YamlMap& runway) {
+  RunwayParams r;
+  r.roughness_amplitude_m = runway.get_or<double>("roughness_amplitude_m", 0.0);
+  if (r.roughness_amplitude_m < 0.0 || r.roughness_amplitude_m > 0.5) {
+    runway.fail("roughness_amplitude_m", "must lie in [0, 0.5]");
+  }
+  if (runway.has("roughness_wavelength_m")) {
+    r.roughness_wavelength_m = runway.positive("roughness_wavelength_m");
+  }
+  runway.finish();
+  return r;
+}
+
 GearParams read_gear_params(const YamlMap& gear) {
   GearParams p;
   p.slip_speed_mps = gear.positive("slip_speed_mps");
-  if (const auto runway = gear.optional_map("runway")) {
-    p.runway.roughness_amplitude_m = runway->get_or<double>("roughness_amplitude_m", 0.0);
-    if (p.runway.roughness_amplitude_m < 0.0 || p.runway.roughness_amplitude_m > 0.5) {
-      runway->fail("roughness_amplitude_m", "must lie in [0, 0.5]");
-    }
-    if (runway->has("roughness_wavelength_m")) {
-      p.runway.roughness_wavelength_m = runway->positive("roughness_wavelength_m");
-    }
-    runway->finish();
-  }
+  if (const auto runway = gear.optional_map("runway")) p.runway = read_runway_params(*runway);
   const YamlList contacts = gear.list("contacts");
   if (contacts.size() < 3) gear.fail("contacts", "needs at least three contact points");
   for (std::size_t i = 0; i < contacts.size(); ++i) {

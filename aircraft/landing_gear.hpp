@@ -67,6 +67,10 @@ double contact_height_m(const GearParams& p, const ContactPoint& c, const Flight
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
                        const Eigen::Vector3d& cg_m, double rolled_distance_m);
 
+// Reads `{roughness_amplitude_m, roughness_wavelength_m}` (both optional): the amplitude
+// in [0, 0.5] m, the wavelength positive.
+RunwayParams read_runway_params(const YamlMap& runway);
+
 // Reads `gear: {slip_speed_mps, [runway: {roughness_amplitude_m, roughness_wavelength_m}],
 // contacts: [...]}`; at least three contact points.
 GearParams read_gear_params(const YamlMap& gear);

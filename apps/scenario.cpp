@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <utility>
+
+#include "aircraft/airframe.hpp"
 
 namespace aw::apps {
 namespace {
@@ -119,6 +123,10 @@ InitialCondition read_initial(const YamlMap& m) {
     ic.trim = InitialTrim::ground;
   } else {
     m.fail("trim", "must be none, level or ground (got '" + trim + "')");
+  }
+  if (m.has("flight_path_deg")) {
+    if (ic.trim != InitialTrim::level) m.fail("flight_path_deg", "needs trim: level");
+    ic.flight_path_deg = m.in_range("flight_path_deg", -30.0, 30.0);
   }
   ic.ground_elevation_m = m.get_optional<double>("ground_elevation_m");
   if (auto c = m.optional_map("controls")) ic.controls = read_controls(*c);
@@ -244,6 +252,10 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
       }
     }
   }
+  if (const auto runway = root.optional_map("runway")) {
+    s.runway = aircraft::read_runway_params(*runway);
+    s.runway_line = root.line_of("runway");
+  }
   if (root.has("expect")) {
     const YamlList l = root.list("expect");
     for (std::size_t i = 0; i < l.size(); ++i) s.expect.push_back(read_expectation(l.map(i)));
@@ -259,6 +271,22 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
 Scenario load_scenario(const std::filesystem::path& file) {
   const YamlMap root = YamlMap::load_file(file);
   return read_scenario(root, file.parent_path());
+}
+
+aircraft::Aircraft on_scenario_runway(const Scenario& scenario, aircraft::Aircraft aircraft) {
+  if (!scenario.runway) return aircraft;
+  // The gear's runway is part of the force model's parameters (a rough runway adds the
+  // rolled distance to the model's states), so the model is rebuilt with it.
+  const auto* airframe = dynamic_cast<const aircraft::Airframe*>(aircraft.forces.get());
+  if (airframe == nullptr || !airframe->params().gear) {
+    throw std::runtime_error(scenario.file + ":" + std::to_string(scenario.runway_line) +
+                             ": runway: the aircraft " + scenario.aircraft.string() +
+                             " has no landing gear to roll on it");
+  }
+  aircraft::AirframeParams p = airframe->params();
+  p.gear->runway = *scenario.runway;
+  aircraft.forces = std::make_shared<aircraft::Airframe>(std::move(p));
+  return aircraft;
 }
 
 aircraft::ControlInputs controls_at(const Scenario& scenario, double t_s) {

@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "aircraft/aircraft_params.hpp"
 #include "aircraft/force_model.hpp"
+#include "aircraft/landing_gear.hpp"
 #include "common/yaml_reader.hpp"
 
 namespace aw::apps {
@@ -74,6 +76,9 @@ struct InitialCondition {
   std::optional<double> airspeed_mps;
   std::array<double, 3> body_rates_dps{0.0, 0.0, 0.0};
   InitialTrim trim = InitialTrim::none;
+  // trim: level only: the flight-path angle to trim on, positive climbing (an approach
+  // on a 3 deg glide path is -3).
+  double flight_path_deg = 0.0;
   // Height of the ground (runway) above the ellipsoid; default: alt_m for a ground start,
   // else 0.
   std::optional<double> ground_elevation_m;
@@ -92,12 +97,20 @@ struct Scenario {
   std::vector<ControlInput> inputs;  // sorted by time
   std::vector<Event> events;         // sorted by time
   std::vector<Expectation> expect;
+  // The runway's surface, when the scenario chooses it: it replaces the aircraft file's
+  // gear.runway (the airfield belongs to the scenario, the gear to the aircraft).
+  std::optional<aircraft::RunwayParams> runway;
+  int runway_line = 0;
 };
 
 // Reads and validates a scenario; throws YamlError naming file, key and line. Paths to
 // the aircraft, washout and platform files are resolved relative to the scenario file.
 Scenario load_scenario(const std::filesystem::path& file);
 Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder);
+
+// The aircraft as the scenario flies it: its gear on the scenario's runway, if the
+// scenario names one. Throws, naming the scenario's line, if the aircraft has no gear.
+aircraft::Aircraft on_scenario_runway(const Scenario& scenario, aircraft::Aircraft aircraft);
 
 // The controls at time t: the initial controls, then every input in order.
 aircraft::ControlInputs controls_at(const Scenario& scenario, double t_s);

@@ -52,7 +52,7 @@ pf::Pose park_pose(const pf::Geometry& g) {
 RunSetup load_run_setup(const Scenario& scenario) {
   RunSetup s;
   s.scenario = scenario;
-  s.aircraft = ac::load_aircraft(scenario.aircraft);
+  s.aircraft = on_scenario_runway(scenario, ac::load_aircraft(scenario.aircraft));
   s.washout = cueing::load_washout(scenario.washout, scenario.rate_hz);
   s.geometry = pf::load_geometry(scenario.platform);
   s.limits = pf::actuator_limits(s.geometry);
@@ -121,6 +121,7 @@ void Simulator::start_aircraft() {
     t.lon_rad = ic.position.lon_rad;
     t.heading_rad = ic.attitude.yaw_rad;
     t.flaps_deg = in.controls.flaps_deg;
+    t.gamma_rad = in.flight_path_deg * units::deg;
     t.ground_elevation_m = environment_.ground_elevation_m;
     if (t.kind == ac::TrimKind::ground) t.throttle = in.controls.throttle;
     trimmed = ac::trim(setup_.aircraft, t);

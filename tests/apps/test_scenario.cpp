@@ -2,8 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
+#include "aircraft/airframe.hpp"
 #include "apps/scenario.hpp"
 
 using namespace aw::apps;
@@ -100,4 +102,59 @@ TEST_CASE("bad scenarios fail before the first frame, naming file, line and key"
   CHECK(error_of("expect:\n  - {column: alt_m}\n") ==
         "s.yaml:14: expect[0]: needs at least one of min, max, max_abs");
   CHECK(error_of("durations_s: 3\n") == "s.yaml:13: durations_s: unknown key");
+}
+
+TEST_CASE("a scenario's runway replaces the aircraft's and must be a runway one can roll on") {
+  const Scenario s = parse("runway: {roughness_amplitude_m: 0.02, roughness_wavelength_m: 4}\n");
+  REQUIRE(s.runway);
+  CHECK(s.runway->roughness_amplitude_m == 0.02);
+  CHECK(s.runway->roughness_wavelength_m == 4.0);
+  CHECK(s.runway_line == 13);
+  CHECK(!parse("").runway);
+  CHECK(error_of("runway: {roughness_amplitude_m: 0.8}\n") ==
+        "s.yaml:13: runway.roughness_amplitude_m: must lie in [0, 0.5]");
+  CHECK(error_of("runway: {roughness_wavelength_m: 0}\n").find("runway.roughness_wavelength_m") !=
+        std::string::npos);
+  CHECK(error_of("runway: {bumps: 3}\n") == "s.yaml:13: runway.bumps: unknown key");
+
+  // Applied to the SportStar, whose own runway is smooth: a rough runway adds the rolled
+  // distance to the force model's states and the gear sees the new profile.
+  const std::filesystem::path data = AW_SOURCE_DIR "/data/aircraft";
+  const auto smooth = aw::aircraft::load_aircraft(data / "sportstar.yaml");
+  const auto rough = on_scenario_runway(s, smooth);
+  CHECK(rough.forces->state_size() == smooth.forces->state_size() + 1);
+  const auto* airframe = dynamic_cast<const aw::aircraft::Airframe*>(rough.forces.get());
+  REQUIRE(airframe != nullptr);
+  CHECK(airframe->params().gear->runway.roughness_amplitude_m == 0.02);
+  CHECK(on_scenario_runway(parse(""), smooth).forces == smooth.forces);  // nothing to change
+
+  // A rigid body has no wheels: the scenario's line is named.
+  Scenario bare = s;
+  bare.aircraft = data / "rigid-body.yaml";
+  try {
+    (void)on_scenario_runway(bare, aw::aircraft::load_aircraft(bare.aircraft));
+    FAIL("a runway for an aircraft without gear was accepted");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("s.yaml:13: runway: ") != std::string::npos);
+  }
+}
+
+TEST_CASE("a flight-path angle belongs to a level trim, within +/-30 deg") {
+  const std::string trimmed =
+      "initial:\n  lat_deg: 49.15\n  lon_deg: 16.69\n  alt_m: 300\n  euler_deg: [0, 0, 276]\n"
+      "  airspeed_mps: 28\n  trim: level\n";
+  const auto with = [&](const std::string& extra) {
+    std::string text =
+        "aircraft: plane.yaml\nwashout: washout.yaml\nplatform: platform.yaml\n"
+        "duration_s: 30\nrate_hz: 40\n" +
+        trimmed + extra;
+    return read_scenario(aw::YamlMap::load_string(text, "s.yaml"), scenario_folder());
+  };
+  CHECK(with("  flight_path_deg: -3\n").initial.flight_path_deg == -3.0);
+  CHECK(with("").initial.flight_path_deg == 0.0);
+  CHECK_THROWS_WITH_AS(with("  flight_path_deg: -45\n"),
+                       "s.yaml:13: initial.flight_path_deg: must lie in [-30, 30] (got -45)",
+                       aw::YamlError);
+  CHECK(error_of("  flight_path_deg: -3\n").find("initial.flight_path_deg: needs trim: level") !=
+        std::string::npos);
 }
