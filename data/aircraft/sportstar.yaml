@@ -18,8 +18,10 @@
 #   -> (L/D)max = 1 / (2 sqrt(k CD0)) = 12.8
 #   pitch: static margin 0.15 c -> Cm_alpha = -0.74 /rad; tail volume V_h = 0.51;
 #     Cm_q = -2 a_t V_h eta_t l_t/c = -8.6, Cm_alpha_dot = Cm_q d eps/d alpha = -3.6,
-#     elevator effectiveness tau = 0.5: Cm_de = -a_t V_h eta_t tau = -0.80,
-#     CL_de = a_t (S_h/S) eta_t tau = 0.30; Cm0 = -0.01 trims cruise (55 m/s) near -1 deg
+#     elevator of about 40 % of the tail's chord: effectiveness tau = 0.6 (the thin-aerofoil
+#     flap-effectiveness curve of DATCOM / Roskam VI at c_e/c_t = 0.4):
+#     Cm_de = -a_t V_h eta_t tau = -0.96, CL_de = a_t (S_h/S) eta_t tau = 0.36;
+#     Cm0 = -0.01 trims cruise (55 m/s) near -1 deg
 #   split flaps (60 % span, 20 % chord): dCL 0.30 / 0.50, dCD 0.012 / 0.045, dCm -0.04 / -0.07
 #     at 15 / 30 deg (DATCOM split-flap charts, approximate)
 #   lateral-directional from a 1.0 m^2 fin at 3.5 m: CY_beta -0.36, Cn_beta 0.065, low-wing
@@ -32,6 +34,21 @@
 # Propeller (Woodcomp three-blade, 1.70 m): no published tables; the C_T(J), C_P(J) shape of
 # the C172P's fixed-pitch propeller (JSBSim prop_75in2f) scaled by the solidity ratio 3/2,
 # which gives a static speed near 1970 rpm (4800 engine rpm), as Rotax 912 installations show.
+#
+# Gear (Raymer 11.2, tricycle layout): the nose wheel carries 8-15 % of the weight and the
+# mains stand behind the CG by at least the lift-off attitude (tip-back angle). Mains 0.26 m
+# behind the CG, 1.05 m below it: nose-wheel share 0.26 / 1.60 = 16 %, tip-back angle
+# atan(0.26 / 1.05) = 14 deg, above the 9 deg at which the tail skid touches. (Mains 0.41 m
+# behind the CG, as first estimated, put 23 % on the nose wheel: the elevator could not lift
+# it below 50 m/s, and the aircraft ran down the runway until the wing lifted it level.)
+#
+# Take-off and landing against the type's figures (ISA at 237 m, 600 kg): stall at CLmax
+# 1.37 clean, 1.67 with 15 deg and 1.87 with 30 deg of flap gives 26.0, 23.6 and 22.3 m/s
+# (51, 46 and 43 KCAS). The handbook's 39 KIAS clean and 32 KIAS with full flap read low by
+# the pitot's position error at high alpha: as calibrated speeds at 600 kg they would need
+# CLmax 2.3 and 3.4, beyond any plain wing with simple flaps. Rotation at 45-50 KIAS, a
+# 55 KIAS lift-off at about 10 deg of pitch and a 62 KIAS flaps-30 approach (1.4 Vso) follow
+# from these values; tests/apps/test_run.cpp flies the take-off.
 #
 # Reference frame: origin at the wing's root leading edge, x forward, y right, z down.
 name: Evektor SportStar (estimated)
@@ -135,7 +152,7 @@ aerodynamics:
           - *cl_flaps
       - name: CL_de
         factors:
-          - {constant: 0.30}
+          - {constant: 0.36}
           - {variable: elevator_rad}
       - name: CL_q
         factors:
@@ -184,7 +201,7 @@ aerodynamics:
           - {variable: alpha_dot_hat}
       - name: Cm_de
         factors:
-          - {constant: -0.80}
+          - {constant: -0.96}
           - {variable: elevator_rad}
       - name: Cm_flaps
         factors:
@@ -234,16 +251,17 @@ propulsion:
         power_coefficient: [0.099, 0.105, 0.105, 0.099, 0.09, 0.0795, 0.07515, 0.07035, 0.0639, 0.054, 0.0423, 0.02865, 0.02325, 0.02865, 0.0423, 0.054, 0.0639, 0.07035, 0.07515, 0.0774, 0.07875, 0.07875, 0.0783, 0.07665, 0.0756, 0.07395]
 gear:
   slip_speed_mps: 0.002
-  # Static deflection about 5 cm; damping ratio about 0.5 on each wheel's share of the mass.
+  # Static deflection about 5 cm; damping ratio about 0.5 on each wheel's share of the mass
+  # (nose 16 %, each main 42 %: k = share g / 0.05 m, c = 2 0.5 sqrt(k share)).
   contacts:
-    - {name: nose, position_m: [1.00, 0.0, 1.05], spring_npm: 27000.0, damping_nspm: 1930.0,
+    - {name: nose, position_m: [1.00, 0.0, 1.05], spring_npm: 19000.0, damping_nspm: 1350.0,
        rolling_friction: 0.03, braking_friction: 0.03, side_friction: 0.8, max_steer_deg: 12.0,
        brake: none}
-    - {name: left main, position_m: [-0.75, -0.90, 1.05], spring_npm: 45000.0,
-       damping_nspm: 3220.0, rolling_friction: 0.03, braking_friction: 0.7, side_friction: 0.8,
+    - {name: left main, position_m: [-0.60, -0.90, 1.05], spring_npm: 49000.0,
+       damping_nspm: 3520.0, rolling_friction: 0.03, braking_friction: 0.7, side_friction: 0.8,
        max_steer_deg: 0.0, brake: left}
-    - {name: right main, position_m: [-0.75, 0.90, 1.05], spring_npm: 45000.0,
-       damping_nspm: 3220.0, rolling_friction: 0.03, braking_friction: 0.7, side_friction: 0.8,
+    - {name: right main, position_m: [-0.60, 0.90, 1.05], spring_npm: 49000.0,
+       damping_nspm: 3520.0, rolling_friction: 0.03, braking_friction: 0.7, side_friction: 0.8,
        max_steer_deg: 0.0, brake: right}
     - {name: tail skid, position_m: [-4.4, 0.0, 0.45], spring_npm: 200000.0,
        damping_nspm: 20000.0, rolling_friction: 0.3, braking_friction: 0.3, side_friction: 0.3,

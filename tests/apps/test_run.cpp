@@ -84,7 +84,29 @@ TEST_CASE("take-off: a surge spike at brake release, a nose-up tilt while accele
   const auto s = summary(dir);
   CHECK(s["parked"] == true);
   CHECK(s["frames_limited"]["pose"] == 0);
-  CHECK(max_of(window(log, "h_agl_m", 40.0, 52.0)) > 20.0);  // it flew
+  // Rotation and lift-off at the SportStar's speeds: it rotates at 45-50 KIAS (23.1-25.7
+  // m/s) and lifts off at 50-60 KIAS, far below the 50 m/s of a wing that is never rotated.
+  const std::size_t t = log.index("t_s"), v = log.index("airspeed_mps");
+  const std::size_t pitch = log.index("pitch_deg"), h = log.index("h_agl_m");
+  const double h_ground = window(log, "h_agl_m", 4.0, 5.0).back();
+  const auto first = [&](auto&& condition) {
+    return *std::find_if(log.rows.begin(), log.rows.end(), condition);
+  };
+  const auto rotation = first([&](const auto& r) { return r[t] > 10.0 && r[pitch] > 1.0; });
+  const auto lift_off = first([&](const auto& r) { return r[h] > h_ground + 0.3; });
+  CHECK(rotation[v] > 23.1);
+  CHECK(rotation[v] < 25.7);
+  CHECK(lift_off[v] > 25.7);
+  CHECK(lift_off[v] < 30.9);
+  // A steady climb-out: climbing all the time, nose up, wings level, above the stall.
+  const double t_climb = lift_off[t] + 2.0;
+  CHECK(max_of(window(log, "vd_mps", t_climb, 45.0)) < -1.0);
+  CHECK(min_of(window(log, "pitch_deg", t_climb, 45.0)) > 5.0);
+  CHECK(max_of(window(log, "pitch_deg", t_climb, 45.0)) < 20.0);
+  CHECK(max_of(window(log, "roll_deg", t_climb, 45.0)) < 5.0);
+  CHECK(min_of(window(log, "roll_deg", t_climb, 45.0)) > -5.0);
+  CHECK(min_of(window(log, "airspeed_mps", t_climb, 45.0)) > 23.6);  // flaps-15 stall
+  CHECK(max_of(window(log, "h_agl_m", 40.0, 45.0)) > 20.0);          // it flew
   CHECK(std::filesystem::file_size(dir / "motion.png") > 10000);
   CHECK(std::filesystem::exists(dir / "motion.svg"));
 }
