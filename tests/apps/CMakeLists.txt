@@ -58,7 +58,7 @@ aw_ik_test("--draw writes an SVG with the base, plate, arms and rods in two view
 
 # aeroworks run end to end, on the real executable.
 aw_add_test_suite(apps_run
-  SOURCES test_run.cpp
+  SOURCES test_run.cpp test_manoeuvres.cpp
   DEPS aeroworks::app nlohmann_json::nlohmann_json)
 target_compile_definitions(test_apps_run PRIVATE AW_AEROWORKS="$<TARGET_FILE:aeroworks>")
 target_link_libraries(test_apps_run PRIVATE util)
