@@ -187,11 +187,11 @@ TEST_CASE("an engine-off glide at best L/D has the glide ratio of the SportStar'
   const double dv_dt = (st.v_ned_mps.norm() - before.v_ned_mps.norm()) / (st.t_s - before.t_s);
   const double lift_to_drag = std::cos(gamma) / (std::sin(gamma) - dv_dt / units::g0);
   // The polar at the flown alpha and elevator, from the file's tables: CL = CL_wb(alpha) +
-  // 0.30 de, CD = 0.028 + 0.054 CL_wb^2 (clean, out of ground effect, no sideslip).
+  // 0.36 de, CD = 0.028 + 0.054 CL_wb^2 (clean, out of ground effect, no sideslip).
   const double alpha_deg = units::to_deg(st.alpha_rad);
   const double cl_wb = 0.257 + (0.686 - 0.257) * alpha_deg / 5.0;
   const double de = u.elevator * 25.0 * units::deg;
-  const double polar = (cl_wb + 0.30 * de) / (0.028 + 0.054 * cl_wb * cl_wb);
+  const double polar = (cl_wb + 0.36 * de) / (0.028 + 0.054 * cl_wb * cl_wb);
   std::printf(
       "SportStar glide: alpha %.3f deg, glide ratio %.4f, L/D flown %.4f, polar %.4f, "
       "(L/D)max %.4f\n",
