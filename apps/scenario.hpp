@@ -1,7 +1,8 @@
 // Scenario files (data/scenarios/*.yaml): what to fly, for how long, and what the pilot
 // does when. A scenario names its aircraft, washout and platform files, the frame rate and
 // duration, the initial condition, a time-tagged list of control inputs and events, and
-// optional `expect` limits that make the run fail when a logged signal crosses them.
+// optional `expect` limits that make the run fail when a logged signal crosses them. It may
+// also give the runway's surface (roughness), which replaces the aircraft file's.
 //
 // Control inputs combine as a flight-test engineer writes them: `set` and `ramp` define a
 // piecewise-linear base value for a control; `step`, `sine` and `doublet` add to that base
