@@ -5,6 +5,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <stdexcept>
@@ -25,6 +26,9 @@ bool same_controls(const ControlInputs& a, const ControlInputs& b) {
 std::span<double> span_of(N_Vector v) {
   return {N_VGetArrayPointer(v), static_cast<std::size_t>(N_VGetLength(v))};
 }
+
+// CVODE 6.4 keeps a stop time once set; "no stop" is one far beyond any frame.
+constexpr double no_stop_s = 1e9;
 
 bool all_finite(std::span<const double> x) {
   for (const double v : x) {
@@ -57,14 +61,8 @@ struct Simulation::Callbacks {
   static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
     auto* sim = static_cast<Simulation*>(user);
     try {
-      const std::span<double> x = span_of(y);
-      const RigidBodyState body = unpack_state(x.first(rigid_body_state_size));
-      g[0] = height_above_ground_m(sim->params_, sim->env_, body);  // ground impact
-      if (sim->forces_ != nullptr && sim->forces_->root_count() > 0) {
-        const FlightCondition c = flight_condition(sim->params_, sim->env_, t, body, true);
-        sim->forces_->roots(c, x.subspan(rigid_body_state_size),
-                            std::span<double>(g + 1, sim->forces_->root_count()));
-      }
+      sim->root_values(t, span_of(y),
+                       std::span<double>(g, static_cast<std::size_t>(sim->n_roots_)));
       return 0;
     } catch (const std::exception& e) {
       sim->model_error_ = e.what();
@@ -103,6 +101,7 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
   N_VConst(0.0, y_.get());
 
   const bool adams = params_.integrator.method == IntegrationMethod::adams;
+  adams_ = adams;
   cvode_ =
       CvodeMemory(check_ptr(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context_.get()), "CVodeCreate"));
   void* mem = cvode_.get();
@@ -122,9 +121,13 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
         check_ptr(SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()), "SUNLinSol_Dense"));
     check(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
   }
-  const int n_roots = 1 + static_cast<int>(forces_ != nullptr ? forces_->root_count() : 0);
-  roots_found_.assign(static_cast<std::size_t>(n_roots), 0);
-  check(CVodeRootInit(mem, n_roots, &Callbacks::roots), "CVodeRootInit");
+  n_roots_ = 1 + static_cast<int>(forces_ != nullptr ? forces_->root_count() : 0);
+  roots_found_.assign(static_cast<std::size_t>(n_roots_), 0);
+  roots_at_start_.assign(roots_found_.size(), 0.0);
+  roots_at_end_.assign(roots_found_.size(), 0.0);
+  frame_start_y_.assign(static_cast<std::size_t>(n), 0.0);
+  // Roots start unwatched; the first frame decides (watch_roots restarts when it starts).
+  check(CVodeRootInit(mem, 0, nullptr), "CVodeRootInit");
 
   set_initial_condition(initial, 0.0);
 }
@@ -197,7 +200,13 @@ void Simulation::restart() {
   check(CVodeGetNumRhsEvals(cvode_.get(), &rhs), "CVodeGetNumRhsEvals");
   steps_before_reinit_ += steps;
   rhs_before_reinit_ += rhs;
+  if (!adams_) {
+    long jacobians = 0;
+    check(CVodeGetNumJacEvals(cvode_.get(), &jacobians), "CVodeGetNumJacEvals");
+    jacobians_before_reinit_ += jacobians;
+  }
   check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
+  roots_at_end_valid_ = false;
   ++reinits_;
 }
 
@@ -205,18 +214,43 @@ void Simulation::copy_out_of_solver() {
   body_ = unpack_state(span_of(y_.get()).first(rigid_body_state_size));
 }
 
-void Simulation::advance_to(double t_s, const ControlInputs& controls) {
-  if (impacted_ || !(t_s > t_)) return;
-  bool restart_needed = !same_controls(controls, controls_);
-  controls_ = controls;
-  if (settings_.turbulence.intensity != TurbulenceIntensity::none) {
-    // Turbulence is sampled once per frame at the frame's start and held over it.
-    const FlightCondition c = flight_condition(params_, env_, t_, body_, false);
-    env_.gust_b_mps = turbulence_.step(t_s - t_, c.v_air_b_mps.norm(), c.height_agl_m);
-    restart_needed = true;
-  }
-  if (restart_needed) restart();
+double event_guard_m(double speed_mps, double dt_s) {
+  const double v = std::isfinite(speed_mps) ? std::abs(speed_mps) : 0.0;
+  const double dt = std::isfinite(dt_s) ? std::max(dt_s, 0.0) : 0.0;
+  return 2.0 * v * dt + 20.0;
+}
 
+void Simulation::root_values(double t_s, std::span<const double> x, std::span<double> g) const {
+  const RigidBodyState body = unpack_state(x.first(rigid_body_state_size));
+  if (forces_ == nullptr || forces_->root_count() == 0) {
+    g[0] = height_above_ground_m(params_, env_, body);
+    return;
+  }
+  // One flight condition serves both: its height above ground is the impact root.
+  const FlightCondition c = flight_condition(params_, env_, t_s, body, true);
+  g[0] = c.height_agl_m;
+  forces_->roots(c, x.subspan(rigid_body_state_size), g.subspan(1));
+}
+
+void Simulation::watch_roots(bool on) {
+  if (on == roots_watched_) return;
+  if (on) {
+    check(CVodeRootInit(cvode_.get(), n_roots_, &Callbacks::roots), "CVodeRootInit");
+    // CVODE initialises its root bookkeeping at the first step after (re)initialisation.
+    restart();
+  } else {
+    check(CVodeRootInit(cvode_.get(), 0, nullptr), "CVodeRootInit");
+  }
+  roots_watched_ = on;
+}
+
+bool Simulation::solver_is_past(double t_s) const {
+  double t_solver = t_s;
+  check(CVodeGetCurrentTime(cvode_.get(), &t_solver), "CVodeGetCurrentTime");
+  return t_solver > t_s;
+}
+
+bool Simulation::integrate_to(double t_s) {
   while (t_ < t_s) {
     double t_reached = t_;
     model_error_.clear();
@@ -234,11 +268,63 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls) {
     check(CVodeGetRootInfo(cvode_.get(), roots_found_.data()), "CVodeGetRootInfo");
     if (roots_found_[0] < 0) {  // CG height above ground crossing zero downwards
       impacted_ = true;
-      return;
+      return false;
     }
     restart();  // a force-model event: the right-hand side changes character here
   }
   t_ = t_s;
+  return true;
+}
+
+void Simulation::advance_to(double t_s, const ControlInputs& controls) {
+  if (impacted_ || !(t_s > t_)) return;
+  bool inputs_change = !same_controls(controls, controls_);
+  controls_ = controls;
+  if (settings_.turbulence.intensity != TurbulenceIntensity::none) {
+    // Turbulence is sampled once per frame at the frame's start and held over it.
+    const FlightCondition c = flight_condition(params_, env_, t_, body_, false);
+    env_.gust_b_mps = turbulence_.step(t_s - t_, c.v_air_b_mps.norm(), c.height_agl_m);
+    inputs_change = true;
+  }
+  // Adams needs a restart at every change; BDF only when its last step ran past the
+  // frame's start (see the header).
+  if (inputs_change && (adams_ || solver_is_past(t_))) restart();
+
+  const double t_start = t_;
+  const std::span<double> y = span_of(y_.get());
+  std::copy(y.begin(), y.end(), frame_start_y_.begin());
+  // The roots at the end of the last frame are those at this one's start, unless the
+  // state or the environment changed in between.
+  if (roots_at_end_valid_) {
+    roots_at_start_.swap(roots_at_end_);
+  } else {
+    root_values(t_, y, roots_at_start_);
+  }
+  roots_at_end_valid_ = false;
+  watch_roots(roots_at_start_[0] < event_guard_m(body_.v_b_mps.norm(), t_s - t_));
+  // BDF: inputs that changed now will likely change at the next frame too (a ramp,
+  // turbulence); ending this frame on a step lets the next one start without a restart.
+  const bool stop_at_end = !adams_ && inputs_change;
+  check(CVodeSetStopTime(cvode_.get(), stop_at_end ? t_s : t_s + no_stop_s), "CVodeSetStopTime");
+
+  if (!integrate_to(t_s)) return;
+  if (roots_watched_) return;
+  // Unwatched roots: an event inside the frame shows as a sign change across it.
+  root_values(t_, y, roots_at_end_);
+  roots_at_end_valid_ = true;
+  bool crossed = false;
+  for (std::size_t i = 0; i < roots_at_end_.size(); ++i) {
+    crossed = crossed || ((roots_at_start_[i] > 0.0) != (roots_at_end_[i] > 0.0));
+  }
+  if (!crossed) return;
+  roots_at_end_valid_ = false;
+  ++frames_repeated_;
+  std::copy(frame_start_y_.begin(), frame_start_y_.end(), y.begin());
+  t_ = t_start;
+  copy_out_of_solver();
+  watch_roots(true);  // restarts from the frame's start
+  check(CVodeSetStopTime(cvode_.get(), stop_at_end ? t_s : t_s + no_stop_s), "CVodeSetStopTime");
+  integrate_to(t_s);
 }
 
 void Simulation::set_environment(const EnvironmentSettings& environment) {
@@ -269,8 +355,12 @@ IntegratorStats Simulation::stats() const {
   IntegratorStats s;
   check(CVodeGetNumSteps(cvode_.get(), &s.steps), "CVodeGetNumSteps");
   check(CVodeGetNumRhsEvals(cvode_.get(), &s.rhs_evaluations), "CVodeGetNumRhsEvals");
+  if (!adams_)
+    check(CVodeGetNumJacEvals(cvode_.get(), &s.jacobian_evaluations), "CVodeGetNumJacEvals");
   s.steps += steps_before_reinit_;
   s.rhs_evaluations += rhs_before_reinit_;
+  s.jacobian_evaluations += jacobians_before_reinit_;
+  s.frames_repeated = frames_repeated_;
   s.reinits = reinits_;
   s.root_returns = root_returns_;
   return s;

@@ -14,10 +14,29 @@
 // (stiff landing-gear springs, fast actuators), chosen in the aircraft file.
 //
 // Discontinuities: the controls and the turbulence velocity are constant over a frame
-// and may jump between frames; CVODE is restarted (CVodeReInit) at a frame boundary only
-// when they changed, so an unchanged input keeps the step size and order history. A root
-// of a force model's event function (e.g. a wheel touching) restarts it there too.
-// Ground impact (CG height above ground crossing zero downwards) stops the flight.
+// and may jump between frames; an unchanged input keeps CVODE's step size and order
+// history. What a change needs depends on the method, measured on a throttle ramp held
+// per frame against its exact solution (test_simulation, tolerances 1e-9):
+//  - Adams interpolates past derivatives, and a jump in them escapes its error test:
+//    without a restart the velocity is wrong by 8e-6 relative. Adams restarts
+//    (CVodeReInit) at every change; with the restarts the error is 1e-15 in velocity and
+//    1.1e-8 in position.
+//  - BDF interpolates past states, which stay continuous; its error test sees the kink
+//    and shortens the step. It needs no restart as long as no step ran past the frame's
+//    end with the old inputs (CVODE's normal mode steps beyond the output time and
+//    interpolates back): while the inputs keep changing, each frame's end is a stop time
+//    (CVodeSetStopTime), and only the first frame of a change restarts. Relative errors
+//    without the restarts: 2e-15 in velocity, 4.0e-8 in position; with them 2e-15 and
+//    3.8e-8.
+// A root of a force model's event function (e.g. a wheel touching) restarts it too.
+//
+// Events: ground impact (CG height above ground crossing zero downwards) stops the
+// flight; a force model's roots land a step on their events. CVODE checks root functions
+// at every step, which costs an interpolation and a call per step, so they are watched only
+// while the CG is within event_guard_m() of the ground. Far from it, the root functions'
+// signs are compared between the start and the end of each frame, and a frame across which
+// one changed is integrated again from its start with the roots watched: no event is
+// lost, however far from the ground it happens.
 #pragma once
 
 #include <cstddef>
@@ -57,10 +76,18 @@ struct EnvironmentSettings {
 
 struct IntegratorStats {
   long steps = 0;
-  long rhs_evaluations = 0;
+  long rhs_evaluations = 0;  // excluding those of difference-quotient Jacobians
+  long jacobian_evaluations = 0;
   long reinits = 0;  // restarts at control changes, turbulence updates and events
   long root_returns = 0;
+  long frames_repeated = 0;  // integrated again because an unwatched root changed sign
 };
+
+// While the CG is less than this height above the ground at the start of an interval of
+// dt_s at speed_mps, the root functions are watched (see the header comment): twice the
+// distance covered at that speed plus 20 m, so only a body that more than doubles its
+// speed within one frame could cross the band unwatched.
+double event_guard_m(double speed_mps, double dt_s);
 
 class Simulation {
  public:
@@ -104,6 +131,14 @@ class Simulation {
  private:
   void restart();
   void copy_out_of_solver();
+  // Watches (or stops watching) the root functions; watching restarts the integrator.
+  void watch_roots(bool on);
+  // The root functions at (t_s, x): the CG's height above the ground, then the force
+  // model's.
+  void root_values(double t_s, std::span<const double> x, std::span<double> g) const;
+  // One CVODE integration to t_s; false if the flight ended in a ground impact.
+  bool integrate_to(double t_s);
+  bool solver_is_past(double t_s) const;
 
   AircraftParams params_;
   std::shared_ptr<const ForceModel> forces_;
@@ -117,8 +152,17 @@ class Simulation {
   bool impacted_ = false;
   long reinits_ = 0;
   long root_returns_ = 0;
+  long frames_repeated_ = 0;
   long steps_before_reinit_ = 0;  // CVodeReInit zeroes CVODE's counters
   long rhs_before_reinit_ = 0;
+  long jacobians_before_reinit_ = 0;
+  int n_roots_ = 0;
+  bool roots_watched_ = false;
+  bool adams_ = true;
+  std::vector<double> frame_start_y_;  // for integrating a frame again
+  std::vector<double> roots_at_start_;
+  std::vector<double> roots_at_end_;
+  bool roots_at_end_valid_ = false;
   std::string model_error_;  // set by a callback that caught an exception
   std::vector<int> roots_found_;
 

@@ -243,6 +243,76 @@ TEST_CASE("the integrator restarts only when the controls change, and reports it
   CHECK(sim.stats().rhs_evaluations >= sim.stats().steps);
 }
 
+TEST_CASE("a control ramp held per frame follows the exact solution") {
+  // A thrust along the body x axis proportional to the throttle, which ramps up by a
+  // step each frame (piecewise constant, as a scenario's ramp arrives). No rotation, flat
+  // Earth: the exact horizontal velocity after frame k is the sum of a u_i dt, and the
+  // position the sum of the frames' exact quadratics.
+  class Thruster : public ForceModel {
+   public:
+    explicit Thruster(double mass_kg) : mass_kg_(mass_kg) {}
+    Wrench evaluate(const FlightCondition&, const ControlInputs& u, std::span<const double>,
+                    std::span<double>) const override {
+      Wrench w;
+      w.force_b_n.x() = mass_kg_ * 5.0 * u.throttle;  // 5 m/s^2 at full throttle
+      return w;
+    }
+
+   private:
+    double mass_kg_;
+  };
+  for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
+    CAPTURE(static_cast<int>(method));
+    AircraftParams p = body(EarthModel::flat, asymmetric, 1e-9);
+    p.integrator.method = method;
+    Simulation sim(p, std::make_shared<Thruster>(p.mass.mass_kg), at_height(1000.0), no_ground());
+    const long restarts_before = sim.stats().reinits;
+    double v = 0.0;
+    double x = 0.0;
+    ControlInputs u;
+    for (int k = 1; k <= 200; ++k) {
+      u.throttle = k <= 40 ? 0.0 : std::min(1.0, (k - 40) / 80.0);  // 2 s ramp after 1 s
+      const double a = 5.0 * u.throttle;
+      x += v * frame_s + 0.5 * a * frame_s * frame_s;
+      v += a * frame_s;
+      sim.advance_to(k * frame_s, u);
+    }
+    const RigidBodyState& s = sim.rigid_body_state();
+    MESSAGE("v err ", s.v_b_mps.x() - v, " x err ", s.position_m.x() - x);
+    CHECK(s.v_b_mps.x() == doctest::Approx(v).epsilon(1e-12));
+    CHECK(s.position_m.x() == doctest::Approx(x).epsilon(1e-7));
+    // Adams restarts at each of the ramp's 80 changes; BDF only at the first, after a
+    // frame that overshot; neither while the throttle is held.
+    const long restarts = sim.stats().reinits - restarts_before;
+    CHECK(restarts == (method == IntegrationMethod::adams ? 80 : 1));
+  }
+}
+
+TEST_CASE("an event far from the ground, inside one long interval, is still found") {
+  // The marker root lies 100 m below a body at 1000 m: outside the band where roots are
+  // watched, so the interval is integrated again once its sign change shows.
+  class Marker : public ForceModel {
+   public:
+    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      return {};
+    }
+    std::size_t root_count() const override { return 1; }
+    void roots(const FlightCondition& c, std::span<const double>,
+               std::span<double> g) const override {
+      g[0] = c.altitude_m - 900.0;
+    }
+  };
+  Simulation sim(body(EarthModel::flat, asymmetric), std::make_shared<Marker>(), at_height(1000.0),
+                 no_ground());
+  for (int k = 1; k <= 240; ++k) sim.advance_to(k * frame_s, {});
+  CHECK(sim.stats().root_returns == 1);
+  CHECK(sim.stats().frames_repeated == 1);
+  CHECK(sim.state().position.alt_m == doctest::Approx(1000.0 - 0.5 * 9.80665 * 36.0));
+  CHECK(event_guard_m(50.0, 0.025) == doctest::Approx(22.5));
+  CHECK(event_guard_m(NAN, NAN) == 20.0);
+}
+
 TEST_CASE("a force model's root lands a step on its event; failures become errors") {
   // An event at 900 m height (as a wheel touching would be): one root return on the way
   // down, and the fall itself is unchanged.

@@ -19,3 +19,4 @@ target_compile_definitions(bench_platform PRIVATE AW_SOURCE_DIR="${PROJECT_SOURC
 aw_add_benchmark(bench_cueing SOURCES bench_cueing.cpp DEPS aeroworks::cueing)
 target_compile_definitions(bench_cueing PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 aw_add_benchmark(bench_dds SOURCES bench_dds.cpp DEPS aeroworks::comms_dds)
+aw_add_benchmark(bench_simulator SOURCES bench_simulator.cpp DEPS aeroworks::app)

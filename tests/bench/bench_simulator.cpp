@@ -1,0 +1,90 @@
+// Cost of one frame of the whole chain (apps::Simulator::frame: aircraft, washout,
+// supervisor, limits, IK) over a scenario, as `aeroworks run --fast` computes it: the
+// scenario's controls and events are applied before each frame, the frame's wall time is
+// measured around Simulator::frame alone. Run from the repository root:
+//
+//   ./build/release/tests/bench/bench_simulator
+//
+// Counters: p50_us, p99_us, max_us (per-frame wall time over all frames of all
+// iterations; a loaded machine shows its preemptions in max_us), mean_us (mean wall time
+// per frame), and per run the integrator's steps, restarts and Jacobian evaluations.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "apps/scenario.hpp"
+#include "apps/simulator.hpp"
+
+namespace {
+
+using namespace aw::apps;
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+void run_scenario(benchmark::State& bench, const std::string& file) {
+  const Scenario scenario = load_scenario(file);
+  const RunSetup setup = load_run_setup(scenario);
+  std::vector<double> frame_s;
+  long frames = 0;
+  long restarts = 0;
+  long steps = 0;
+  long jacobians = 0;
+  for (auto _ : bench) {
+    bench.PauseTiming();
+    Simulator sim(setup);  // the initial trim is not part of a frame
+    const Scenario& sc = sim.setup().scenario;
+    const double dt = sim.dt_s();
+    sim.engage();
+    for (const Event& e : events_between(sc, -1.0, 0.0)) sim.apply(e);
+    bench.ResumeTiming();
+    for (double t = 0.0; t < sc.duration_s - 1e-9 && !sim.last().frozen; t += dt) {
+      const aw::aircraft::ControlInputs controls = controls_at(sc, t);
+      for (const Event& e : events_between(sc, t - dt, t)) sim.apply(e);
+      const auto start = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(sim.frame(controls));
+      frame_s.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      ++frames;
+    }
+    restarts += sim.integrator_stats().reinits;
+    steps += sim.integrator_stats().steps;
+    jacobians += sim.integrator_stats().jacobian_evaluations;
+  }
+  const auto runs = static_cast<double>(bench.iterations());
+  bench.counters["p50_us"] = percentile(frame_s, 0.50) * 1e6;
+  bench.counters["p99_us"] = percentile(frame_s, 0.99) * 1e6;
+  bench.counters["max_us"] = percentile(frame_s, 1.0) * 1e6;
+  double total_s = 0.0;
+  for (const double s : frame_s) total_s += s;
+  bench.counters["mean_us"] = total_s / static_cast<double>(std::max(frames, 1L)) * 1e6;
+  bench.counters["restarts_per_run"] = static_cast<double>(restarts) / runs;
+  bench.counters["steps_per_run"] = static_cast<double>(steps) / runs;
+  bench.counters["jacobians_per_run"] = static_cast<double>(jacobians) / runs;
+}
+
+void BM_Frame_Takeoff(benchmark::State& bench) {
+  run_scenario(bench, "data/scenarios/takeoff.yaml");
+}
+void BM_Frame_Cruise(benchmark::State& bench) {
+  run_scenario(bench, "data/scenarios/cruise.yaml");
+}
+void BM_Frame_Roll(benchmark::State& bench) {
+  run_scenario(bench, "data/scenarios/roll.yaml");
+}
+
+}  // namespace
+
+BENCHMARK(BM_Frame_Takeoff)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Cruise)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Roll)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
