@@ -109,7 +109,8 @@ AirframeOutputs Airframe::outputs(const FlightCondition& fc, const ControlInputs
   in[V::abs_beta_rad] = std::abs(out.air.beta_rad);
   in[V::abs_beta_deg] = std::abs(in[V::beta_deg]);
   if (v >= min_speed_for_rates_mps) {
-    const Eigen::Vector3d& w = fc.omega_b_radps;
+    // Rates relative to the air mass: rotational turbulence acts like the opposite rate.
+    const Eigen::Vector3d w = fc.omega_b_radps - fc.gust_rate_b_radps;
     in[V::p_hat] = w.x() * ref.span_m / (2.0 * v);
     in[V::q_hat] = w.y() * ref.chord_m / (2.0 * v);
     in[V::r_hat] = w.z() * ref.span_m / (2.0 * v);

@@ -59,6 +59,7 @@ class Airframe final : public ForceModel {
                         std::span<double> x) const override;
   Wrench evaluate(const FlightCondition& condition, const ControlInputs& controls,
                   std::span<const double> x, std::span<double> xdot) const override;
+  double span_m() const override { return p_.aero.reference.span_m; }
   std::size_t root_count() const override;
   void roots(const FlightCondition& condition, std::span<const double> x,
              std::span<double> g) const override;

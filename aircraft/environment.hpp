@@ -14,6 +14,9 @@ namespace aw::aircraft {
 struct Environment {
   Eigen::Vector3d wind_ned_mps = Eigen::Vector3d::Zero();  // air mass velocity, NED
   Eigen::Vector3d gust_b_mps = Eigen::Vector3d::Zero();    // turbulence, body axes
+  // Rotational turbulence (p_g, q_g, r_g), body axes: the aerodynamics see the body
+  // rate relative to the air mass, omega_b - gust_rate_b.
+  Eigen::Vector3d gust_rate_b_radps = Eigen::Vector3d::Zero();
   double ground_elevation_m = 0.0;  // ground height above the ellipsoid (or flat datum)
   // Flat Earth only: the point the local NED frame is attached to; its height is the
   // datum of NED down (altitude = origin.alt_m - down).

@@ -48,6 +48,7 @@ FlightCondition condition_from(const AircraftParams& params, const Environment& 
   c.t_s = t_s;
   c.r_nb = k.r_nb;
   c.omega_b_radps = state.omega_b_radps;
+  c.gust_rate_b_radps = env.gust_rate_b_radps;
   c.v_ned_mps = k.r_nb * state.v_b_mps;
   c.v_air_b_mps = state.v_b_mps - k.r_nb.transpose() * env.wind_ned_mps - env.gust_b_mps;
   c.altitude_m = k.position.alt_m;

@@ -54,8 +54,11 @@ struct FlightCondition {
   double t_s = 0.0;
   Eigen::Vector3d v_air_b_mps = Eigen::Vector3d::Zero();    // air-relative velocity, body axes
   Eigen::Vector3d omega_b_radps = Eigen::Vector3d::Zero();  // body rate w.r.t. inertial space
-  Eigen::Vector3d v_ned_mps = Eigen::Vector3d::Zero();      // CG velocity w.r.t. the Earth
-  Eigen::Matrix3d r_nb = Eigen::Matrix3d::Identity();       // body -> local NED rotation
+  // Rotational turbulence (p_g, q_g, r_g): the aerodynamic rate terms use the body rate
+  // relative to the air mass, omega_b_radps - gust_rate_b_radps.
+  Eigen::Vector3d gust_rate_b_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_ned_mps = Eigen::Vector3d::Zero();  // CG velocity w.r.t. the Earth
+  Eigen::Matrix3d r_nb = Eigen::Matrix3d::Identity();   // body -> local NED rotation
   double altitude_m = 0.0;    // geometric height above mean sea level (WGS-84 ellipsoid)
   double height_agl_m = 1e9;  // CG height above the ground surface below it
   double ground_elevation_m = 0.0;
@@ -82,6 +85,10 @@ class ForceModel {
   // changes, so CVODE may call it at any trial point. x and xdot have state_size() items.
   virtual Wrench evaluate(const FlightCondition& condition, const ControlInputs& controls,
                           std::span<const double> x, std::span<double> xdot) const = 0;
+
+  // The wing span over which rotational turbulence is defined (MIL-F-8785C), m; 0: the
+  // model feels no rotational gusts.
+  virtual double span_m() const { return 0.0; }
 
   // Root functions the integrator should watch (e.g. a wheel touching the ground), so the
   // step lands on the event instead of stepping over it. Values change sign at the event.

@@ -283,7 +283,9 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls) {
   if (settings_.turbulence.intensity != TurbulenceIntensity::none) {
     // Turbulence is sampled once per frame at the frame's start and held over it.
     const FlightCondition c = flight_condition(params_, env_, t_, body_, false);
-    env_.gust_b_mps = turbulence_.step(t_s - t_, c.v_air_b_mps.norm(), c.height_agl_m);
+    const double span_m = forces_ != nullptr ? forces_->span_m() : 0.0;
+    env_.gust_b_mps = turbulence_.step(t_s - t_, c.v_air_b_mps.norm(), c.height_agl_m, span_m);
+    env_.gust_rate_b_radps = turbulence_.rate_b_radps();
     inputs_change = true;
   }
   // Adams needs a restart at every change; BDF only when its last step ran past the
@@ -334,6 +336,7 @@ void Simulation::set_environment(const EnvironmentSettings& environment) {
   if (new_turbulence) {
     turbulence_ = DrydenTurbulence(environment.turbulence);
     env_.gust_b_mps.setZero();
+    env_.gust_rate_b_radps.setZero();
   }
   env_.wind_ned_mps = environment.wind_ned_mps;
   env_.ground_elevation_m = environment.ground_elevation_m;

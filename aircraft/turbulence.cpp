@@ -86,7 +86,25 @@ double second_order_output(const Eigen::Vector2d& z, double sigma) {
   return sigma / std::numbers::sqrt2 * (z[1] + std::numbers::sqrt3 * (z[0] - z[1]));
 }
 
+// One step of x' = (y - x) / T for an input y moving linearly from y0 to y1 over dt.
+double lag_step(double x, double y0, double y1, double dt, double t) {
+  const double s = dt / t;
+  const double a = std::exp(-s);
+  // The ramp's part, (1 - (1 - a) / s), written to stay accurate as s -> 0.
+  const double ramp = s > 1e-4 ? 1.0 - (1.0 - a) / s : 0.5 * s;
+  return a * x + (1.0 - a) * y0 + ramp * (y1 - y0);
+}
+
 }  // namespace
+
+double dryden_roll_sigma_radps(const DrydenScales& scales, double span_m) {
+  if (!(span_m > 0.0) || !std::isfinite(span_m)) return 0.0;
+  const double l_w = scales.length_m[2];
+  const double pi = std::numbers::pi;
+  const double variance = scales.sigma_mps[2] * scales.sigma_mps[2] * 0.8 *
+                          std::cbrt(pi * l_w / (4.0 * span_m)) * pi * pi / (8.0 * span_m * l_w);
+  return std::sqrt(variance);
+}
 
 DrydenScales dryden_scales(TurbulenceIntensity intensity, double height_agl_m) {
   const double sigma_w = 0.1 * wind_at_20ft_mps(intensity);
@@ -117,7 +135,8 @@ double DrydenTurbulence::gaussian() {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-Eigen::Vector3d DrydenTurbulence::step(double dt_s, double airspeed_mps, double height_agl_m) {
+Eigen::Vector3d DrydenTurbulence::step(double dt_s, double airspeed_mps, double height_agl_m,
+                                       double span_m) {
   if (params_.intensity == TurbulenceIntensity::none) return velocity_;
   const DrydenScales scales = dryden_scales(params_.intensity, height_agl_m);
   if (!started_) {
@@ -140,8 +159,34 @@ Eigen::Vector3d DrydenTurbulence::step(double dt_s, double airspeed_mps, double 
   const double n3 = gaussian();
   const double n4 = gaussian();
   w_ = second_order_step(w_, s_ratio[2], n3, n4);
+  const Eigen::Vector3d previous = velocity_;
   velocity_ = {scales.sigma_mps[0] * u_, second_order_output(v_, scales.sigma_mps[1]),
                second_order_output(w_, scales.sigma_mps[2])};
+
+  const double sigma_p = dryden_roll_sigma_radps(scales, span_m);
+  if (sigma_p == 0.0) {
+    rate_.setZero();
+    return velocity_;
+  }
+  const double t_p = 4.0 * span_m / (std::numbers::pi * v);
+  const double t_q = t_p;
+  const double t_r = 3.0 * span_m / (std::numbers::pi * v);
+  if (!rates_started_) {
+    // p_g starts from its stationary distribution; the lags start at their inputs, so q_g
+    // and r_g rise from zero within T_q and T_r.
+    rates_started_ = true;
+    p_ = gaussian();
+    w_lag_mps_ = velocity_.z();
+    v_lag_mps_ = velocity_.y();
+  } else {
+    const double a_p = std::exp(-dt / t_p);
+    p_ = a_p * p_ + std::sqrt(1.0 - a_p * a_p) * gaussian();
+    w_lag_mps_ = lag_step(w_lag_mps_, previous.z(), velocity_.z(), dt, t_q);
+    v_lag_mps_ = lag_step(v_lag_mps_, previous.y(), velocity_.y(), dt, t_r);
+  }
+  // s / (1 + T s) y = (y - lag) / T.
+  rate_ = {sigma_p * p_, -(velocity_.z() - w_lag_mps_) / (t_q * v),
+           (velocity_.y() - v_lag_mps_) / (t_r * v)};
   return velocity_;
 }
 

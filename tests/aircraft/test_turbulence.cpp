@@ -1,8 +1,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
+#include <string>
 #include <vector>
 
+#include "aircraft/airframe.hpp"
 #include "aircraft/turbulence.hpp"
 #include "common/units.hpp"
 
@@ -107,4 +110,172 @@ TEST_CASE("the statistics do not depend on the frame rate, and bad inputs stay f
   const Eigen::Vector3d g = t.step(NAN, NAN, NAN);
   CHECK(g.allFinite());
   CHECK(t.step(-1.0, 0.0, -50.0).allFinite());
+}
+
+namespace {
+
+struct GustSample {
+  Eigen::Vector3d velocity_mps;
+  Eigen::Vector3d rate_radps;
+};
+
+std::vector<GustSample> run_with_span(TurbulenceParams params, double dt, int n, double v, double h,
+                                      double span_m) {
+  DrydenTurbulence t(params);
+  std::vector<GustSample> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d g = t.step(dt, v, h, span_m);
+    out.push_back({g, t.rate_b_radps()});
+  }
+  return out;
+}
+
+// The variance of a one-sided spectrum over spatial frequency, integrate_0^inf phi dOmega,
+// by the trapezoidal rule in log Omega.
+template <class Phi>
+double variance_of(Phi phi) {
+  double sum = 0.0;
+  const int n = 200'000;
+  const double lo = std::log(1e-7);
+  const double hi = std::log(1e4);
+  const double d = (hi - lo) / n;
+  for (int i = 0; i <= n; ++i) {
+    const double omega = std::exp(lo + i * d);
+    const double w = (i == 0 || i == n) ? 0.5 : 1.0;
+    sum += w * phi(omega) * omega * d;  // dOmega = Omega d(log Omega)
+  }
+  return sum;
+}
+
+// MIL-F-8785C's second-order Dryden spectrum of v_g and w_g.
+double dryden_second_order_phi(double sigma, double l, double omega) {
+  const double x = l * omega;
+  return sigma * sigma * l / std::numbers::pi * (1.0 + 3.0 * x * x) /
+         ((1.0 + x * x) * (1.0 + x * x));
+}
+
+}  // namespace
+
+TEST_CASE("rotational gusts have the MIL-F-8785C variances and the roll gust its correlation") {
+  // 50 ft, 200 m/s, a 10 m span: T_p = 4b / (pi V) = 0.064 s, T_w = 0.076 s, frames of
+  // 5 ms; a long seeded run against the spectra integrated independently.
+  const double h = 50.0 * ft;
+  const double v = 200.0;
+  const double b = 10.0;
+  const double dt = 0.005;
+  const int n = 1'000'000;
+  const auto x = run_with_span({TurbulenceIntensity::severe, 11}, dt, n, v, h, b);
+  const DrydenScales s = dryden_scales(TurbulenceIntensity::severe, h);
+  const double pi = std::numbers::pi;
+  const double l_w = s.length_m[2];
+  const double l_v = s.length_m[1];
+
+  // Phi_p = (sigma_w^2 / L_w) 0.8 (pi L_w / 4b)^(1/3) / (1 + (4b Omega / pi)^2)
+  const double var_p = variance_of([&](double om) {
+    const double a = 4.0 * b * om / pi;
+    return s.sigma_mps[2] * s.sigma_mps[2] / l_w * 0.8 * std::cbrt(pi * l_w / (4.0 * b)) /
+           (1.0 + a * a);
+  });
+  // Phi_q = Omega^2 Phi_w / (1 + (4b Omega / pi)^2), Phi_r = Omega^2 Phi_v / (1 + (3b Omega /
+  // pi)^2)
+  const double var_q = variance_of([&](double om) {
+    const double a = 4.0 * b * om / pi;
+    return om * om * dryden_second_order_phi(s.sigma_mps[2], l_w, om) / (1.0 + a * a);
+  });
+  const double var_r = variance_of([&](double om) {
+    const double a = 3.0 * b * om / pi;
+    return om * om * dryden_second_order_phi(s.sigma_mps[1], l_v, om) / (1.0 + a * a);
+  });
+  CHECK(dryden_roll_sigma_radps(s, b) == doctest::Approx(std::sqrt(var_p)).epsilon(1e-4));
+
+  Eigen::Vector3d var = Eigen::Vector3d::Zero();
+  for (const GustSample& g : x) var += g.rate_radps.cwiseProduct(g.rate_radps);
+  var /= n;
+  MESSAGE("rms p, q, r ", var.cwiseSqrt().transpose(), " analytic ", std::sqrt(var_p), " ",
+          std::sqrt(var_q), " ", std::sqrt(var_r));
+  CHECK(std::sqrt(var[0]) == doctest::Approx(std::sqrt(var_p)).epsilon(0.03));
+  CHECK(std::sqrt(var[1]) == doctest::Approx(std::sqrt(var_q)).epsilon(0.05));
+  CHECK(std::sqrt(var[2]) == doctest::Approx(std::sqrt(var_r)).epsilon(0.05));
+
+  // p_g is first-order: R_p(T_p) / sigma_p^2 = exp(-1).
+  const int lag = static_cast<int>(std::lround(4.0 * b / (pi * v) / dt));
+  double sum = 0.0;
+  for (std::size_t i = 0; i + static_cast<std::size_t>(lag) < x.size(); ++i) {
+    sum += x[i].rate_radps[0] * x[i + static_cast<std::size_t>(lag)].rate_radps[0];
+  }
+  CHECK(sum / (var[0] * n) == doctest::Approx(std::exp(-1.0)).epsilon(0.05));
+
+  // q_g follows -dw_g/dx = -(1/V) dw_g/dt, r_g follows +dv_g/dx: correlated with the
+  // central differences of the gust velocities, with those signs (weakly: the raw
+  // differences carry the high frequencies that the lags over the span remove; a
+  // correlation of 0.1 is a hundred standard errors at this length).
+  double qw = 0.0, ww = 0.0, rv = 0.0, vv = 0.0;
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) {
+    const double dw = (x[i + 1].velocity_mps.z() - x[i - 1].velocity_mps.z()) / (2.0 * dt * v);
+    const double dv = (x[i + 1].velocity_mps.y() - x[i - 1].velocity_mps.y()) / (2.0 * dt * v);
+    qw += x[i].rate_radps[1] * dw;
+    ww += dw * dw;
+    rv += x[i].rate_radps[2] * dv;
+    vv += dv * dv;
+  }
+  CHECK(qw / std::sqrt(ww * var[1] * n) < -0.1);
+  CHECK(rv / std::sqrt(vv * var[2] * n) > 0.1);
+}
+
+TEST_CASE("rotational gusts are reproducible from the seed and vanish without a wing") {
+  const auto a = run_with_span({TurbulenceIntensity::moderate, 5}, 0.025, 400, 60.0, 300.0, 8.6);
+  const auto b = run_with_span({TurbulenceIntensity::moderate, 5}, 0.025, 400, 60.0, 300.0, 8.6);
+  const auto c = run_with_span({TurbulenceIntensity::moderate, 6}, 0.025, 400, 60.0, 300.0, 8.6);
+  const auto none = run_with_span({TurbulenceIntensity::moderate, 5}, 0.025, 400, 60.0, 300.0, 0.0);
+  bool same = true, differ = false, zero = true;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    same = same && a[i].rate_radps == b[i].rate_radps;
+    differ = differ || a[i].rate_radps != c[i].rate_radps;
+    zero = zero && none[i].rate_radps.isZero(0.0);
+    CHECK(a[i].rate_radps.allFinite());
+  }
+  CHECK(same);
+  CHECK(differ);
+  CHECK(zero);
+  DrydenTurbulence t({TurbulenceIntensity::severe, 1});
+  t.step(0.025, NAN, NAN, NAN);
+  CHECK(t.rate_b_radps().allFinite());
+  t.step(0.025, 50.0, 100.0, 10.0);
+  t.step(0.025, 0.0, -5.0, 10.0);
+  CHECK(t.rate_b_radps().allFinite());
+}
+
+TEST_CASE("the aerodynamics see rotational gusts as the opposite body rate") {
+  // Air-relative motion is all the aerodynamics know: a roll gust p_g on a body that does
+  // not turn gives the wrench of a body rolling at -p_g in still air (gear clear of the
+  // ground, so only the airframe's aerodynamics and engine act).
+  const auto root =
+      aw::YamlMap::load_file(std::string(AW_SOURCE_DIR) + "/data/aircraft/sportstar.yaml");
+  const auto cg = root.map("mass").array<3>("cg_m");
+  const Airframe airframe(read_airframe_params(root, Eigen::Vector3d(cg[0], cg[1], cg[2])));
+  FlightCondition fc;
+  fc.altitude_m = fc.height_agl_m = 1000.0;
+  fc.v_air_b_mps = {50.0, 1.0, 3.0};
+  fc.v_ned_mps = {50.0, 0.0, 0.0};
+  ControlInputs u;
+  u.throttle = 0.6;
+  std::vector<double> x(airframe.state_size()), xdot(airframe.state_size());
+  airframe.initial_state_at(fc, u, x);
+  const Eigen::Vector3d gust(0.2, -0.1, 0.05);
+
+  FlightCondition in_gust = fc;
+  in_gust.gust_rate_b_radps = gust;
+  FlightCondition rolling = fc;
+  rolling.omega_b_radps = -gust;
+  const AirframeOutputs a = airframe.outputs(in_gust, u, x, xdot);
+  const AirframeOutputs r = airframe.outputs(rolling, u, x, xdot);
+  const AirframeOutputs still = airframe.outputs(fc, u, x, xdot);
+  CHECK((a.aero.force_b_n - r.aero.force_b_n).norm() < 1e-9 * r.aero.force_b_n.norm());
+  CHECK((a.aero.moment_ref_b_nm - r.aero.moment_ref_b_nm).norm() <
+        1e-9 * r.aero.moment_ref_b_nm.norm());
+  // And the gust matters: roll damping opposes the air-relative roll rate.
+  CHECK((a.aero.moment_ref_b_nm - still.aero.moment_ref_b_nm).norm() > 1.0);
+  CHECK(a.aero.moment_ref_b_nm.x() > still.aero.moment_ref_b_nm.x());
+  CHECK(airframe.span_m() == doctest::Approx(8.6));
 }
