@@ -1,5 +1,6 @@
 #include "aircraft/aircraft_state.hpp"
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -12,7 +13,15 @@ namespace aw::aircraft {
 AircraftState aircraft_state(const AircraftParams& params, const ForceModel* forces,
                              const Environment& env, double t_s, const RigidBodyState& state,
                              std::span<const double> model_x, const ControlInputs& controls) {
-  std::vector<double> model_xdot(model_x.size(), 0.0);
+  // The model's derivatives are not output; a small model's go on the stack, so a frame
+  // allocates nothing.
+  std::array<double, 32> small{};
+  std::vector<double> large;
+  std::span<double> model_xdot(small.data(), model_x.size());
+  if (model_x.size() > small.size()) {
+    large.assign(model_x.size(), 0.0);
+    model_xdot = large;
+  }
   const MotionEvaluation e =
       evaluate_motion(params, forces, env, t_s, state, model_x, controls, model_xdot);
   AircraftState s;

@@ -200,6 +200,12 @@ void Simulation::restart() {
   check(CVodeGetNumRhsEvals(cvode_.get(), &rhs), "CVodeGetNumRhsEvals");
   steps_before_reinit_ += steps;
   rhs_before_reinit_ += rhs;
+  long setups = 0;
+  long failures = 0;
+  check(CVodeGetNumLinSolvSetups(cvode_.get(), &setups), "CVodeGetNumLinSolvSetups");
+  check(CVodeGetNumErrTestFails(cvode_.get(), &failures), "CVodeGetNumErrTestFails");
+  setups_before_reinit_ += setups;
+  failures_before_reinit_ += failures;
   if (!adams_) {
     long jacobians = 0;
     check(CVodeGetNumJacEvals(cvode_.get(), &jacobians), "CVodeGetNumJacEvals");
@@ -363,6 +369,11 @@ IntegratorStats Simulation::stats() const {
   s.steps += steps_before_reinit_;
   s.rhs_evaluations += rhs_before_reinit_;
   s.jacobian_evaluations += jacobians_before_reinit_;
+  check(CVodeGetNumLinSolvSetups(cvode_.get(), &s.linear_solver_setups),
+        "CVodeGetNumLinSolvSetups");
+  check(CVodeGetNumErrTestFails(cvode_.get(), &s.error_test_failures), "CVodeGetNumErrTestFails");
+  s.linear_solver_setups += setups_before_reinit_;
+  s.error_test_failures += failures_before_reinit_;
   s.frames_repeated = frames_repeated_;
   s.reinits = reinits_;
   s.root_returns = root_returns_;

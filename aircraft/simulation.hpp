@@ -78,6 +78,8 @@ struct IntegratorStats {
   long steps = 0;
   long rhs_evaluations = 0;  // excluding those of difference-quotient Jacobians
   long jacobian_evaluations = 0;
+  long linear_solver_setups = 0;  // Newton matrix factorisations (BDF)
+  long error_test_failures = 0;
   long reinits = 0;  // restarts at control changes, turbulence updates and events
   long root_returns = 0;
   long frames_repeated = 0;  // integrated again because an unwatched root changed sign
@@ -156,6 +158,8 @@ class Simulation {
   long steps_before_reinit_ = 0;  // CVodeReInit zeroes CVODE's counters
   long rhs_before_reinit_ = 0;
   long jacobians_before_reinit_ = 0;
+  long setups_before_reinit_ = 0;
+  long failures_before_reinit_ = 0;
   int n_roots_ = 0;
   bool roots_watched_ = false;
   bool adams_ = true;

@@ -38,6 +38,8 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
   long restarts = 0;
   long steps = 0;
   long jacobians = 0;
+  long setups = 0;
+  long failures = 0;
   for (auto _ : bench) {
     bench.PauseTiming();
     Simulator sim(setup);  // the initial trim is not part of a frame
@@ -58,6 +60,8 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
     restarts += sim.integrator_stats().reinits;
     steps += sim.integrator_stats().steps;
     jacobians += sim.integrator_stats().jacobian_evaluations;
+    setups += sim.integrator_stats().linear_solver_setups;
+    failures += sim.integrator_stats().error_test_failures;
   }
   const auto runs = static_cast<double>(bench.iterations());
   bench.counters["p50_us"] = percentile(frame_s, 0.50) * 1e6;
@@ -69,6 +73,8 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
   bench.counters["restarts_per_run"] = static_cast<double>(restarts) / runs;
   bench.counters["steps_per_run"] = static_cast<double>(steps) / runs;
   bench.counters["jacobians_per_run"] = static_cast<double>(jacobians) / runs;
+  bench.counters["setups_per_run"] = static_cast<double>(setups) / runs;
+  bench.counters["error_fails_per_run"] = static_cast<double>(failures) / runs;
 }
 
 void BM_Frame_Takeoff(benchmark::State& bench) {
