@@ -89,8 +89,9 @@ void BM_FreeFall_Wgs84(benchmark::State& bench) {
 
 // The floor: CVODE alone on the same tumbling body (flat Earth, 13 states, Adams, 1e-8,
 // output at 40 Hz) with a minimal right-hand side written straight on the arrays, no
-// model, no wrappers, no root function. The gap to BM_TumblingRigidBody_FlatEarth is
-// what the model, the outputs and the ground-impact root cost.
+// model, no wrappers, no root function, at Adams' highest order given as the argument
+// (CVODE's default 12, and the 6 that Simulation uses). The gap to
+// BM_TumblingRigidBody_FlatEarth is what the model, the outputs and the events cost.
 struct BareBody {
   Eigen::Matrix3d j;
   Eigen::Matrix3d j_inv;
@@ -150,6 +151,7 @@ void BM_CvodeAlone_TumblingBody(benchmark::State& bench) {
     check(CVodeInit(cvode.get(), bare_rhs, 0.0, y.get()), "CVodeInit");
     check(CVodeSStolerances(cvode.get(), 1e-8, 1e-8), "CVodeSStolerances");
     check(CVodeSetUserData(cvode.get(), &body), "CVodeSetUserData");
+    check(CVodeSetMaxOrd(cvode.get(), static_cast<int>(bench.range(0))), "CVodeSetMaxOrd");
     SunNonlinearSolver nls(
         check_ptr(SUNNonlinSol_FixedPoint(y.get(), 0, context.get()), "SUNNonlinSol_FixedPoint"));
     check(CVodeSetNonlinearSolver(cvode.get(), nls.get()), "CVodeSetNonlinearSolver");
@@ -166,7 +168,7 @@ void BM_CvodeAlone_TumblingBody(benchmark::State& bench) {
 
 }  // namespace
 
-BENCHMARK(BM_CvodeAlone_TumblingBody)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CvodeAlone_TumblingBody)->Arg(12)->Arg(6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TumblingRigidBody_FlatEarth)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TumblingRigidBody_Wgs84)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TumblingRigidBody_FlatEarth_RestartEveryFrame)->Unit(benchmark::kMillisecond);
