@@ -1,8 +1,10 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "aircraft/earth_frames.hpp"
 #include "aircraft/gravity.hpp"
@@ -411,6 +413,37 @@ TEST_CASE("turbulence in a flight: air-relative velocity only, reproducible from
       a.v_b_mps - a.v_air_b_mps - a.q_nb.toRotationMatrix().transpose() * Eigen::Vector3d(0, 5, 0);
   CHECK(gust.norm() > 0.0);
   CHECK(gust.norm() < 10.0);
+}
+
+TEST_CASE("an aircraft in turbulence gets rotational gusts; BDF flies it without restarts") {
+  // The SportStar (BDF) at 300 m in moderate turbulence: the gusts change every frame
+  // from the start, so every frame ends on a step and none restarts; the aerodynamics
+  // receive (p_g, q_g, r_g) over its
+  // wing. A wingless body in the same air gets none.
+  const Aircraft sportstar =
+      load_aircraft(std::string(AW_SOURCE_DIR) + "/data/aircraft/sportstar.yaml");
+  InitialCondition ic = at_height(300.0);
+  ic.velocity_mps = {50.0, 0.0, 0.0};
+  EnvironmentSettings env;
+  env.turbulence = {TurbulenceIntensity::moderate, 3};
+  ControlInputs u;
+  u.throttle = 0.6;
+  Simulation sim(sportstar.params, sportstar.forces, ic, env, u);
+  const long restarts_before = sim.stats().reinits;
+  double largest_rate = 0.0;
+  for (int k = 1; k <= 80; ++k) {
+    sim.advance_to(k * frame_s, u);
+    CHECK(sim.environment().gust_rate_b_radps.allFinite());
+    largest_rate = std::max(largest_rate, sim.environment().gust_rate_b_radps.norm());
+  }
+  CHECK(largest_rate > 1e-3);
+  CHECK(largest_rate < 1.0);
+  CHECK(sim.stats().reinits - restarts_before == 0);
+
+  Simulation bare(body(EarthModel::wgs84, asymmetric, 1e-8), nullptr, ic, env);
+  for (int k = 1; k <= 10; ++k) bare.advance_to(k * frame_s, {});
+  CHECK(bare.environment().gust_b_mps.norm() > 0.0);
+  CHECK(bare.environment().gust_rate_b_radps.isZero(0.0));
 }
 
 TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped oscillator") {
