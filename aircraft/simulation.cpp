@@ -300,6 +300,7 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls) {
     env_.gust_b_mps = turbulence_.step(t_s - t_, c.v_air_b_mps.norm(), c.height_agl_m, span_m);
     env_.gust_rate_b_radps = turbulence_.rate_b_radps();
     inputs_change = true;
+    roots_at_end_valid_ = false;  // a root may depend on the air the gust changed
   }
   // Adams needs a restart at every change; BDF only when its last step ran past the
   // frame's start (see the header).
