@@ -1,3 +1,5 @@
+// aeroworks monitor: the reference cockpit display. Subscribes to the simulator's state
+// topics (their meanings: apps/dds_publish.hpp) and prints a live line a few times a second.
 #include "apps/commands.hpp"
 
 #include <fmt/core.h>
@@ -8,6 +10,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -29,6 +32,7 @@ constexpr int exit_nothing_heard = 3;
 struct MonitorOptions {
   int domain = 0;
   std::string partition = "aeroworks";
+  std::string dds_config;  // empty: $CYCLONEDDS_URI, else data/dds/loopback.xml
   std::string record_csv;
   long count = 0;             // lines to print; 0: no limit
   std::string duration_text;  // as typed, with an optional unit suffix
@@ -113,6 +117,8 @@ int run_monitor(const MonitorOptions& o) {
   dds::DdsConfig config;
   config.domain_id = static_cast<dds_domainid_t>(o.domain);
   config.partition = o.partition;
+  if (!o.dds_config.empty())
+    config.cyclone_config = "file://" + std::filesystem::absolute(o.dds_config).string();
   if (!o.secure_dir.empty()) config.security = dds::security_files_in(o.secure_dir, o.identity);
   const dds::Participant participant(config);
   const dds::Reader<AeroWorks_AircraftState> aircraft(participant);
@@ -212,6 +218,9 @@ void register_monitor_command(CLI::App& app, int& exit_code) {
       "cockpit display). Network: data/dds/loopback.xml unless CYCLONEDDS_URI is set.");
   cmd->add_option("--domain", options->domain, "DDS domain id")->check(CLI::Range(0, 230));
   cmd->add_option("--partition", options->partition, "DDS partition");
+  cmd->add_option("--dds-config", options->dds_config,
+                  "Cyclone DDS XML file (default: $CYCLONEDDS_URI, else data/dds/loopback.xml)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--record", options->record_csv,
                   "record every sample of every topic to this CSV file "
                   "(columns receive_time_s,source_unix_time_s,topic,field,value)");

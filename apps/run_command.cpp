@@ -1,6 +1,8 @@
 // aeroworks run: the real-time simulator. Loads a scenario, engages the platform, runs the
 // frame chain of apps/simulator.hpp at the scenario's rate (paced to absolute deadlines,
-// or as fast as possible with --fast), drives the Maestro with --serial, writes log.csv,
+// or as fast as possible with --fast), drives the Maestro with --serial, publishes the
+// state on DDS with --dds, takes its controls from the sources of apps/input_sources.hpp
+// (DDS ControlInput > joystick > script) or its cue from a DDS MotionInput, writes log.csv,
 // plots and summary.json in --out, parks the platform at the end or on SIGINT/SIGTERM.
 #include <fmt/core.h>
 #include <unistd.h>
@@ -18,7 +20,10 @@
 
 #include "apps/commands.hpp"
 #include "apps/csv_log.hpp"
+#include "apps/dds_inputs.hpp"
+#include "apps/dds_publish.hpp"
 #include "apps/frame_pacer.hpp"
+#include "apps/input_sources.hpp"
 #include "apps/plots.hpp"
 #include "apps/run_log.hpp"
 #include "apps/signals.hpp"
@@ -26,6 +31,8 @@
 #include "apps/status_line.hpp"
 #include "aw/version.hpp"
 #include "common/units.hpp"
+#include "comms/dds/participant.hpp"
+#include "comms/joystick.hpp"
 #include "comms/maestro_link.hpp"
 #include "comms/serial_port.hpp"
 #include "platform/servo_pulse.hpp"
@@ -40,6 +47,16 @@ struct RunOptions {
   bool fast = false, quiet = false;
   std::string out_dir;
   std::string serial;
+  // Inputs and DDS (README, "aeroworks run": inputs and DDS).
+  bool dds = false;
+  std::string dds_config;  // empty: $CYCLONEDDS_URI, else data/dds/loopback.xml
+  int domain = 0;
+  std::string partition = "aeroworks";
+  bool joystick = false;
+  std::string input_mapping;  // empty: data/input/default.yaml
+  std::string source = "aircraft";
+  std::string input_timeout_text;
+  double input_timeout_s = 2.0;
 };
 
 // An `expect` limit of the scenario, checked on every logged row.
@@ -142,6 +159,30 @@ comms::MaestroLinkConfig maestro_config(const platform::Geometry& g) {
   return config;
 }
 
+nlohmann::json counters_json(const comms::dds::InputCounters& c) {
+  nlohmann::json j = {{"accepted", c.accepted}, {"rejected", c.rejected_total()}};
+  for (std::size_t i = 0; i < comms::dds::input_fault_count; ++i) {
+    j["rejected_by_fault"][comms::dds::to_string(static_cast<comms::dds::InputFault>(i))] =
+        c.rejected[i];
+  }
+  return j;
+}
+
+// Standard deviation of a growing series, taken in as it grows (no allocation).
+struct RunningSpread {
+  std::size_t seen = 0;
+  double sum = 0.0, sum_sq = 0.0;
+  double take(const std::vector<double>& series) {
+    for (; seen < series.size(); ++seen) {
+      sum += series[seen];
+      sum_sq += series[seen] * series[seen];
+    }
+    if (seen == 0) return 0.0;
+    const double n = static_cast<double>(seen), mean = sum / n;
+    return std::sqrt(std::max(0.0, sum_sq / n - mean * mean));
+  }
+};
+
 int run(const RunOptions& o) {
   Scenario scenario = load_scenario(o.scenario);
   if (!o.aircraft.empty()) scenario.aircraft = o.aircraft;
@@ -172,7 +213,49 @@ int run(const RunOptions& o) {
     maestro = std::make_unique<comms::MaestroLink>(*port, maestro_config(sim.setup().geometry));
   }
 
-  CsvLog log(out_dir / "log.csv", run_log_columns());
+  // DDS: the state topics out; ControlInput or, with --source dds-motion, MotionInput in.
+  const bool motion_from_dds = o.source == "dds-motion";
+  if (motion_from_dds && o.joystick) {
+    throw CLI::ValidationError("--joystick",
+                               "an outside simulator (--source dds-motion) flies "
+                               "the aircraft: no joystick to read");
+  }
+  InputTimeouts timeouts;
+  timeouts.lost_timeout_s = o.input_timeout_s;
+  std::unique_ptr<comms::dds::Participant> participant;
+  std::unique_ptr<DdsPublisher> publisher;
+  std::unique_ptr<DdsInput<AeroWorks_ControlInput>> dds_control;
+  std::unique_ptr<DdsInput<AeroWorks_MotionInput>> dds_motion;
+  if (o.dds || motion_from_dds) {
+    comms::dds::DdsConfig config;
+    config.domain_id = static_cast<dds_domainid_t>(o.domain);
+    config.partition = o.partition;
+    if (!o.dds_config.empty())
+      config.cyclone_config = "file://" + std::filesystem::absolute(o.dds_config).string();
+    participant = std::make_unique<comms::dds::Participant>(config);
+    publisher = std::make_unique<DdsPublisher>(*participant);
+    if (motion_from_dds) {
+      dds_motion =
+          std::make_unique<DdsInput<AeroWorks_MotionInput>>(*participant, timeouts.stale_s);
+    } else {
+      dds_control =
+          std::make_unique<DdsInput<AeroWorks_ControlInput>>(*participant, timeouts.stale_s);
+    }
+  }
+  std::optional<comms::InputMapping> mapping;
+  std::unique_ptr<comms::Joystick> joystick;
+  comms::MappingMemory mapping_memory;
+  if (o.joystick) {
+    mapping = comms::load_input_mapping(o.input_mapping.empty()
+                                            ? std::string(aw::data_dir) + "/input/default.yaml"
+                                            : o.input_mapping);
+    joystick = std::make_unique<comms::Joystick>(mapping->device_name_contains);
+  }
+
+  std::vector<std::string> columns = run_log_columns();
+  columns.emplace_back("input_source");  // InputSource (apps/input_sources.hpp)
+  columns.emplace_back("input_health");  // LinkHealth: 0 live, 1 holding, 2 lost
+  CsvLog log(out_dir / "log.csv", columns);
   std::vector<ExpectCheck> checks;
   for (const Expectation& x : sc.expect) {
     const auto& cols = run_log_columns();
@@ -202,6 +285,24 @@ int run(const RunOptions& o) {
   const double wall_start = monotonic_s();
   double next_status = 0.0;
   aircraft::ControlInputs controls = controls_at(sc, 0.0);
+  std::optional<ExternalCue> external;
+  if (dds_motion) external = ExternalCue{};  // at rest until the first sample
+  ArbiterState arbiter;
+  MotionHoldState motion_hold;
+  InputSource source = dds_motion ? InputSource::dds_motion : InputSource::script;
+  LinkHealth health = LinkHealth::live;
+  bool dds_pause_level = false;
+  nlohmann::json input_events = nlohmann::json::array();
+  std::uint64_t inputs_lost = 0, inputs_restored = 0;
+  std::vector<double> publish_s;
+  RunningSpread jitter;
+  FrameTiming timing;
+  timing.rate_hz = sc.rate_hz;
+  // A lost or returning source, a change of source: in summary.json and on stderr.
+  const auto note = [&](double t_s, const std::string& text) {
+    input_events.push_back({{"t_s", t_s}, {"event", text}});
+    fmt::print(stderr, "{}aeroworks run: t {:.2f} s: {}\n", terminal ? "\r\x1b[K" : "", t_s, text);
+  };
 
   for (double t = 0.0;; t += dt) {
     if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen)) {
@@ -216,10 +317,69 @@ int run(const RunOptions& o) {
     pacer.wait_next();
     const double started = monotonic_s();
     if (!parking) {
-      controls = controls_at(sc, t);
+      const aircraft::ControlInputs script = controls_at(sc, t);
       for (const Event& e : events_between(sc, t - dt, t)) sim.apply(e);
+      const double now_s = monotonic_s();
+      const LinkHealth health_before = health;
+      const InputSource source_before = source;
+      LinkEvents link;
+      if (dds_motion) {
+        dds_motion->update(now_s);
+        std::optional<ExternalCue> sample;
+        if (dds_motion->last()) sample = cue_from(*dds_motion->last());
+        const MotionDecision m = hold_motion(timeouts, motion_hold, sample, dds_motion->live(), dt);
+        external = m.cue;
+        health = m.health;
+        link = m.events;
+        controls = script;
+      } else {
+        ArbiterInputs in;
+        in.script = script;
+        if (dds_control) {
+          dds_control->update(now_s);
+          if (const auto& c = dds_control->last()) {
+            in.dds.live = dds_control->live();
+            in.dds.controls = controls_from(*c, script);
+            if (dds_control->fresh() && c->pause != dds_pause_level) {
+              in.dds.pause = c->pause ? PauseRequest::pause : PauseRequest::resume;
+              dds_pause_level = c->pause;
+            }
+          }
+        }
+        if (joystick) {
+          const comms::PilotCommands p =
+              comms::map_controls(*mapping, joystick->poll(), mapping_memory);
+          in.joystick.live = p.device_connected;
+          in.joystick.controls = controls_from(p, script);
+          if (p.pause_pressed) in.joystick.pause = PauseRequest::toggle;
+        }
+        const ArbiterDecision d = arbitrate(timeouts, arbiter, in, dt);
+        controls = d.controls;
+        health = d.health;
+        source = d.source;
+        link = d.events;
+        switch (d.pause) {
+          case PauseRequest::none: break;
+          case PauseRequest::pause: sim.pause(); break;
+          case PauseRequest::resume: sim.resume(); break;
+          case PauseRequest::toggle: sim.last().paused ? sim.resume() : sim.pause(); break;
+        }
+      }
+      if (link.lost_now) {
+        sim.input_lost();
+        ++inputs_lost;
+      }
+      if (link.restored_now) {
+        sim.input_restored();
+        ++inputs_restored;
+      }
+      if (const auto text = describe(source, health_before, health, timeouts.lost_timeout_s)) {
+        note(t, *text);
+      } else if (source != source_before) {
+        note(t, fmt::format("controls from the {}", to_string(source)));
+      }
     }
-    const FrameOutput& f = sim.frame(controls);
+    const FrameOutput& f = sim.frame(controls, external);
     if (maestro) {
       maestro->service();
       targets.clear();
@@ -236,7 +396,18 @@ int run(const RunOptions& o) {
       }
     }
     compute_s.push_back(monotonic_s() - started);
+    if (publisher) {
+      const double publish_started = monotonic_s();
+      timing.compute_s = compute_s.back();
+      timing.jitter_s = jitter.take(pacer.wakeup_jitter_s());
+      timing.frames = frames + 1;
+      timing.overruns = pacer.overruns();
+      publisher->publish(f, com_of(port.get()) == ComState::connected, timing);
+      publish_s.push_back(monotonic_s() - publish_started);
+    }
     run_log_row(f, row);
+    row.push_back(static_cast<double>(source));
+    row.push_back(static_cast<double>(health));
     log.row(row);
     for (ExpectCheck& c : checks) {
       if (!c.violation) c.violation = check(c, f.t_s, row[c.column]);
@@ -253,8 +424,12 @@ int run(const RunOptions& o) {
     ++frames;
     if (!o.quiet && f.t_s >= next_status) {
       next_status = f.t_s + (o.fast ? 1.0 : 0.25);
-      const std::string line = o.fast ? format_progress(f.t_s, sc.duration_s)
-                                      : format_status(status_of(f, com_of(port.get())), terminal);
+      std::string line = o.fast ? format_progress(f.t_s, sc.duration_s)
+                                : format_status(status_of(f, com_of(port.get())), terminal);
+      if (health != LinkHealth::live) {
+        line += fmt::format("  INPUT {}: {}", health == LinkHealth::holding ? "HOLD" : "LOST",
+                            to_string(source));
+      }
       if (terminal) {
         fmt::print("\r{}\x1b[K", line);
       } else {
@@ -311,6 +486,26 @@ int run(const RunOptions& o) {
                    {"frames_dropped", serial_dropped},
                    {"disconnects", port->counters().disconnects}};
   }
+  nlohmann::json& inputs = s["inputs"];
+  inputs["lost_timeout_s"] = timeouts.lost_timeout_s;
+  inputs["lost"] = inputs_lost;
+  inputs["restored"] = inputs_restored;
+  inputs["events"] = input_events;
+  if (dds_control) inputs["dds_control"] = counters_json(dds_control->counters());
+  if (dds_motion) inputs["dds_motion"] = counters_json(dds_motion->counters());
+  if (joystick) {
+    inputs["joystick"] = {{"opened", joystick->counters().opened},
+                          {"unplugged", joystick->counters().unplugged}};
+  }
+  if (publisher) {
+    s["dds"] = {{"domain", o.domain},
+                {"partition", o.partition},
+                {"config", participant->config().cyclone_config},
+                {"samples_written", publisher->samples_written()},
+                {"status_written", publisher->status_written()},
+                {"write_errors", publisher->write_errors()},
+                {"publish", timing_json(summarize(publish_s))}};
+  }
   nlohmann::json failed = nlohmann::json::array();
   for (const ExpectCheck& c : checks) {
     if (c.violation) failed.push_back(*c.violation);
@@ -354,7 +549,35 @@ void register_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out_dir,
                   "Folder for log.csv, summary.json and plots (default out/SCENARIO)");
   cmd->add_option("--serial", o->serial, "Serial device of the Pololu Maestro (e.g. /dev/ttyACM0)");
-  cmd->callback([o, &exit_code] { exit_code = run(*o); });
+  cmd->add_flag("--dds", o->dds,
+                "Publish AircraftState, MotionCue, PlatformState and SimStatus on DDS and take "
+                "the controls from a DDS ControlInput writer when one is live");
+  cmd->add_option("--dds-config", o->dds_config,
+                  "Cyclone DDS XML file (default: $CYCLONEDDS_URI, else data/dds/loopback.xml)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 230));
+  cmd->add_option("--partition", o->partition, "DDS partition")->capture_default_str();
+  cmd->add_flag("--joystick", o->joystick, "Fly with a joystick (SDL2) when one is plugged in");
+  cmd->add_option("--input", o->input_mapping,
+                  "Joystick mapping file (default data/input/default.yaml); implies --joystick")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--source", o->source,
+                  "Where the motion comes from: the built-in aircraft, or an outside "
+                  "simulator's DDS MotionInput (implies --dds)")
+      ->check(CLI::IsMember({"aircraft", "dds-motion"}))
+      ->capture_default_str();
+  cmd->add_option("--input-timeout", o->input_timeout_text,
+                  "How long a lost input is held before the platform washes out to neutral "
+                  "(default 2 s; a unit suffix is allowed: 500ms)");
+  cmd->callback([o, &exit_code] {
+    if (!o->input_mapping.empty()) o->joystick = true;
+    if (!o->input_timeout_text.empty()) {
+      o->input_timeout_s = units::parse_quantity(o->input_timeout_text, units::Dimension::time);
+      if (!(o->input_timeout_s > 0.0 && o->input_timeout_s <= 600.0))
+        throw CLI::ValidationError("--input-timeout", "must be between 0 and 600 s");
+    }
+    exit_code = run(*o);
+  });
 }
 
 }  // namespace aw::apps

@@ -9,6 +9,7 @@ set_tests_properties("apps: --help lists the program" PROPERTIES
 
 aw_add_test_suite(apps
   SOURCES test_scenario.cpp test_frame_pacer.cpp test_csv_log.cpp test_status_line.cpp test_motion_supervisor.cpp
+          test_input_sources.cpp
   DEPS aeroworks::app)
 
 # aeroworks trim, as a user runs it.
@@ -63,3 +64,10 @@ aw_add_test_suite(apps_run
 target_compile_definitions(test_apps_run PRIVATE AW_AEROWORKS="$<TARGET_FILE:aeroworks>")
 target_link_libraries(test_apps_run PRIVATE util)
 add_dependencies(test_apps_run aeroworks)
+
+# aeroworks run as a DDS peer: the real executable with aeroworks monitor and the test peer
+# (tests/comms/dds/aw_dds_peer) as other processes, on loopback only.
+aw_add_test_suite(apps_run_dds
+  SOURCES test_run_dds.cpp
+  DEPS aeroworks::app nlohmann_json::nlohmann_json)
+add_dependencies(test_apps_run_dds aeroworks aw_dds_peer)

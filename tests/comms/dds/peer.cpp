@@ -4,6 +4,10 @@
 //   --bad nan|stick|stale  publish ControlInput / MotionInput samples that must be rejected
 //   --secure-dir D --identity N  join a secured domain with identity N from directory D
 //   --throttle X           the throttle of its ControlInput samples (tells writers apart)
+//   --roll-stick X         ControlInput of a cockpit in flight: roll stick X, pitch stick,
+//                          pedals, flaps and brakes 0 (throttle as above)
+//   --surge-mps2 X         MotionInput of an outside simulator accelerating forward:
+//                          specific force (X, 0, -g), no rotation, not paused
 //   --echo                 instead: republish every sample heard in the partition P on
 //                          the partition P/echo, unchanged
 #include <CLI/CLI.hpp>
@@ -16,6 +20,7 @@
 #include <string>
 #include <thread>
 
+#include "common/units.hpp"
 #include "comms/dds/endpoint.hpp"
 #include "tests/comms/dds/sample_values.hpp"
 
@@ -36,6 +41,8 @@ struct Options {
   std::string secure_dir;
   std::string identity;
   double throttle = -1;  // < 0: the value of sample_values.hpp
+  double roll_stick = std::numeric_limits<double>::quiet_NaN();  // NaN: sample_values.hpp
+  double surge_mps2 = std::numeric_limits<double>::quiet_NaN();  // NaN: sample_values.hpp
   bool echo = false;
 };
 
@@ -139,11 +146,22 @@ int run(const Options& o) {
     if (control) {
       auto c = t::control_input(dds_time());
       if (o.throttle >= 0) c.throttle = o.throttle;
+      if (!std::isnan(o.roll_stick)) {
+        c.pitch_stick = c.rudder_pedal = c.flaps_deg = c.brake_left = c.brake_right = 0.0;
+        c.roll_stick = o.roll_stick;
+      }
       spoil(c, o.bad);
       control->write(c);
     }
     if (motion) {
       auto m = t::motion_input(dds_time());
+      if (!std::isnan(o.surge_mps2)) {
+        m.f_head_body_mps2[0] = o.surge_mps2;
+        m.f_head_body_mps2[1] = 0.0;
+        m.f_head_body_mps2[2] = -aw::units::g0;
+        for (double& w : m.omega_head_body_radps) w = 0.0;
+        m.pause = false;
+      }
       spoil(m, o.bad);
       motion->write(m);
     }
@@ -170,6 +188,8 @@ int main(int argc, char** argv) {
   app.add_option("--secure-dir", o.secure_dir);
   app.add_option("--identity", o.identity);
   app.add_option("--throttle", o.throttle);
+  app.add_option("--roll-stick", o.roll_stick)->check(CLI::Range(-1.0, 1.0));
+  app.add_option("--surge-mps2", o.surge_mps2)->check(CLI::Range(-50.0, 50.0));
   app.add_flag("--echo", o.echo);
   CLI11_PARSE(app, argc, argv);
   try {

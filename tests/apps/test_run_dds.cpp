@@ -1,0 +1,265 @@
+// aeroworks run as a DDS peer, end to end and on loopback only: the real executable, with
+// aeroworks monitor and the test peer (tests/comms/dds/aw_dds_peer) as other processes.
+// Assertions are on the run's log.csv and summary.json, and on what the monitor prints.
+#include <doctest/doctest.h>
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/csv_log.hpp"
+#include "tests/comms/dds/dds_test_support.hpp"
+
+namespace dds = aw::comms::dds;
+namespace t = aw::comms::dds::testing;
+using aw::apps::CsvTable;
+using aw::apps::read_csv;
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::filesystem::path source = AW_SOURCE_DIR;
+const std::string loopback_xml = (source / "data/dds/loopback.xml").string();
+
+std::filesystem::path out_dir(const std::string& name) {
+  const auto dir = std::filesystem::path(AW_BINARY_DIR) / "test-runs" / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+// cruise.yaml without its expect limits, beside the run's output: an outside pilot who
+// rolls the aircraft is not a failed cruise. Its file paths point back into data/.
+std::filesystem::path free_cruise(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::ifstream in(source / "data/scenarios/cruise.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.erase(text.find("expect:"));
+  for (std::size_t at; (at = text.find("../")) != std::string::npos;) {
+    text.replace(at, 3, (source / "data").string() + "/");
+  }
+  const auto file = dir / "free-cruise.yaml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+// scenario: a file name in data/scenarios, or a path.
+std::vector<std::string> run_command(const dds::DdsConfig& c, const std::string& scenario,
+                                     const std::filesystem::path& out,
+                                     std::vector<std::string> extra) {
+  const std::filesystem::path file = scenario.find('/') == std::string::npos
+                                         ? source / "data/scenarios" / scenario
+                                         : std::filesystem::path(scenario);
+  std::vector<std::string> argv = {t::build_path("apps/aeroworks"),
+                                   "run",
+                                   file.string(),
+                                   "--dds",
+                                   "--dds-config",
+                                   loopback_xml,
+                                   "--domain",
+                                   std::to_string(c.domain_id),
+                                   "--partition",
+                                   c.partition,
+                                   "--out",
+                                   out.string(),
+                                   "--quiet"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+nlohmann::json summary(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+// The rows whose column `name` satisfies `pred`, as their times.
+template <class Pred>
+std::vector<double> times_where(const CsvTable& log, const std::string& name, Pred pred) {
+  const std::size_t ti = log.index("t_s"), ci = log.index(name);
+  std::vector<double> out;
+  for (const auto& r : log.rows) {
+    if (pred(r[ci])) out.push_back(r[ti]);
+  }
+  return out;
+}
+
+std::vector<double> window(const CsvTable& log, const std::string& name, double t0, double t1) {
+  const std::size_t ti = log.index("t_s"), ci = log.index(name);
+  std::vector<double> out;
+  for (const auto& r : log.rows) {
+    if (r[ti] >= t0 && r[ti] <= t1) out.push_back(r[ci]);
+  }
+  return out;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+// The platform is at neutral: every axis of the commanded pose within 0.1 mm / 0.01 deg.
+void check_neutral(const CsvTable& log, double t0, double t1) {
+  for (const char* c : {"plat_x_m", "plat_y_m", "plat_z_m"}) {
+    CAPTURE(c);
+    const auto v = window(log, c, t0, t1);
+    REQUIRE_FALSE(v.empty());
+    CHECK(max_abs(v) < 1e-4);
+  }
+  for (const char* c : {"plat_roll_deg", "plat_pitch_deg", "plat_yaw_deg"}) {
+    CAPTURE(c);
+    CHECK(max_abs(window(log, c, t0, t1)) < 0.01);
+  }
+}
+
+constexpr double holding = 1.0, lost = 2.0;  // input_health (apps/input_sources.hpp)
+constexpr double washing_out = 4.0;          // motion_state (apps/motion_supervisor.hpp)
+
+}  // namespace
+
+TEST_CASE("aeroworks monitor sees the state of aeroworks run --dds, as its log has it") {
+  const dds::DdsConfig config = t::loopback_test_config("run-monitor");
+  const auto dir = out_dir("dds-monitor");
+  // The take-off: brakes off at 5 s, then the airspeed grows frame by frame, so a line of
+  // the monitor matches one row of the log and no other.
+  t::ChildProcess run(run_command(config, "takeoff.yaml", dir, {"--duration", "9"}));
+  t::ChildProcess monitor({t::build_path("apps/aeroworks"), "monitor", "--domain",
+                           std::to_string(config.domain_id), "--partition", config.partition,
+                           "--dds-config", loopback_xml, "--rate", "8", "--duration", "11"});
+  REQUIRE(monitor.wait_exit(30s) == 0);
+  REQUIRE(run.wait_exit(30s) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  const std::size_t ti = log.index("t_s"), alt = log.index("alt_m"),
+                    tas = log.index("airspeed_mps");
+
+  std::istringstream lines(monitor.output());
+  int matched = 0, moving = 0;
+  for (std::string line; std::getline(lines, line);) {
+    double t_s = 0, alt_m = 0, tas_mps = 0;
+    if (std::sscanf(line.c_str(), "t %lf s alt %lf m TAS %lf m/s", &t_s, &alt_m, &tas_mps) != 3)
+      continue;
+    CAPTURE(line);
+    // The monitor prints t with 2 decimals, altitude and airspeed with 1: the log row of
+    // that time agrees within half a unit of the last printed digit.
+    const auto row = std::find_if(log.rows.begin(), log.rows.end(),
+                                  [&](const auto& r) { return std::abs(r[ti] - t_s) <= 0.00501; });
+    REQUIRE(row != log.rows.end());
+    CHECK(std::abs((*row)[alt] - alt_m) <= 0.05 + 1e-9);
+    CHECK(std::abs((*row)[tas] - tas_mps) <= 0.05 + 1e-9);
+    ++matched;
+    if (tas_mps > 1.0) ++moving;
+  }
+  CHECK(matched >= 20);
+  CHECK(moving >= 5);  // lines from the ground roll, where each frame's airspeed differs
+  const auto s = summary(dir);
+  CHECK(s["dds"]["samples_written"].get<long>() ==
+        3 * static_cast<long>(log.rows.size()) + s["dds"]["status_written"].get<long>());
+  CHECK(s["dds"]["write_errors"] == 0);
+}
+
+TEST_CASE(
+    "a ControlInput peer flies the run; killed, its controls are held, then motion washes out") {
+  const dds::DdsConfig config = t::loopback_test_config("run-control");
+  const auto dir = out_dir("dds-control");
+  t::ChildProcess run(run_command(config, free_cruise(dir).string(), dir, {"--duration", "14"}));
+  // Full right roll stick, from a cockpit that then dies without a word.
+  t::ChildProcess peer(t::peer_command(config, {"--topics", "control", "--roll-stick", "1",
+                                                "--rate-hz", "50", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  std::this_thread::sleep_for(5s);
+  peer.signal(SIGKILL);
+  REQUIRE(run.wait_exit(40s) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+
+  // The cockpit drove: full right stick is aileron -1 (DESIGN.md signs) and the aircraft
+  // rolls right, which the trimmed cruise alone never does (its test: wings level).
+  const auto driven = times_where(log, "input_source", [](double v) { return v == 2.0; });
+  REQUIRE(driven.size() > 40);
+  CHECK(window(log, "aileron", driven.front(), driven.front())[0] == -1.0);
+  const auto roll = window(log, "roll_deg", driven.front(), driven.front() + 2.0);
+  CHECK(*std::max_element(roll.begin(), roll.end()) > 20.0);
+
+  // Killed: held (aileron stays -1), and 2 s later (--input-timeout's default) washed out.
+  const auto held = times_where(log, "input_health", [](double v) { return v == holding; });
+  const auto gone = times_where(log, "input_health", [](double v) { return v == lost; });
+  REQUIRE_FALSE(held.empty());
+  REQUIRE_FALSE(gone.empty());
+  for (double a : window(log, "aileron", held.front(), log.rows.back()[log.index("t_s")]))
+    CHECK(a == -1.0);
+  CHECK(gone.front() - held.front() == doctest::Approx(2.0).epsilon(0.02));
+  CHECK(window(log, "motion_state", gone.front() + 0.1, gone.front() + 0.1)[0] == washing_out);
+  // The wash-out takes 2 s (apps/motion_supervisor.hpp); then the platform rests at neutral
+  // until the end of the run parks it.
+  const auto washed = times_where(log, "motion_state", [](double v) { return v == washing_out; });
+  REQUIRE(washed.back() > gone.front() + 2.5);
+  check_neutral(log, gone.front() + 2.1, washed.back());
+
+  const auto s = summary(dir);
+  CHECK(s["inputs"]["lost"] == 1);
+  CHECK(s["inputs"]["dds_control"]["accepted"].get<long>() > 40);
+  CHECK(s["inputs"]["dds_control"]["rejected"] == 0);
+  CHECK(s["parked"] == true);
+}
+
+TEST_CASE("--source dds-motion: a surge specific force gives the washout's surge onset cue") {
+  const dds::DdsConfig config = t::loopback_test_config("run-motion");
+  const auto dir = out_dir("dds-motion");
+  t::ChildProcess run(
+      run_command(config, "cruise.yaml", dir, {"--source", "dds-motion", "--duration", "13"}));
+  std::this_thread::sleep_for(4s);  // engaged (3 s) and resting at neutral
+  t::ChildProcess peer(t::peer_command(
+      config, {"--topics", "motion", "--surge-mps2", "2", "--rate-hz", "50", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  std::this_thread::sleep_for(4s);
+  peer.signal(SIGKILL);
+  REQUIRE(run.wait_exit(40s) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+
+  const auto on = times_where(log, "fx_head_mps2", [](double v) { return v == 2.0; });
+  REQUIRE(on.size() > 40);
+  const double t_on = on.front();
+  CHECK(max_abs(window(log, "plat_x_m", t_on - 1.0, t_on - 0.05)) < 1e-4);  // at rest before
+  // The classical washout's translational channel: the surge, scaled by 0.3 and limited to
+  // 0.35 m/s^2 (data/washout/classical.yaml), passes its high-pass at the onset nearly
+  // whole, and the platform moves forward; the sustained part becomes a nose-up tilt.
+  const auto hp = window(log, "wo_hp_fx_mps2", t_on, t_on + 1.0);
+  CHECK(*std::max_element(hp.begin(), hp.end()) > 0.25);
+  CHECK(*std::max_element(hp.begin(), hp.end()) <= 0.35 + 1e-9);
+  const auto x = window(log, "plat_x_m", t_on, t_on + 2.0);
+  CHECK(*std::max_element(x.begin(), x.end()) > 0.002);
+  const auto tilt = window(log, "wo_tilt_pitch_deg", t_on + 1.5, t_on + 3.0);
+  CHECK(*std::min_element(tilt.begin(), tilt.end()) > 1.0);
+
+  // The outside simulator killed: its cue is held, then the platform returns to neutral.
+  const auto gone = times_where(log, "input_health", [](double v) { return v == lost; });
+  REQUIRE_FALSE(gone.empty());
+  const auto washed = times_where(log, "motion_state", [](double v) { return v == washing_out; });
+  REQUIRE(washed.back() > gone.front() + 2.5);
+  check_neutral(log, gone.front() + 2.1, washed.back());
+  CHECK(summary(dir)["inputs"]["dds_motion"]["accepted"].get<long>() > 40);
+}
+
+TEST_CASE("out-of-range ControlInput samples are rejected, counted and never fly the aircraft") {
+  const dds::DdsConfig config = t::loopback_test_config("run-bad");
+  const auto dir = out_dir("dds-bad");
+  t::ChildProcess peer(t::peer_command(
+      config, {"--topics", "control", "--bad", "stick", "--rate-hz", "50", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  t::ChildProcess run(run_command(config, "cruise.yaml", dir, {"--duration", "3"}));
+  REQUIRE(run.wait_exit(30s) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  CHECK(times_where(log, "input_source", [](double v) { return v != 0.0; }).empty());
+  const auto s = summary(dir);
+  CHECK(s["inputs"]["dds_control"]["accepted"] == 0);
+  CHECK(s["inputs"]["dds_control"]["rejected"].get<long>() > 20);
+  CHECK(s["inputs"]["dds_control"]["rejected_by_fault"]["out of range"] ==
+        s["inputs"]["dds_control"]["rejected"]);
+}
