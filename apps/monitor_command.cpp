@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 #include <fmt/os.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -164,8 +165,10 @@ int run_monitor(const MonitorOptions& o) {
   while (!interrupted) {
     const auto now = Clock::now();
     if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s)) break;
-    // Sleep on the aircraft stream, the fastest one, but never past the next line.
-    (void)aircraft.wait(std::min<Clock::duration>(next_line - now, std::chrono::milliseconds(50)));
+    // Sleep on the aircraft stream, the fastest one, but never past the next line (and not
+    // at all when that line is already due: a negative timeout is a bad parameter to DDS).
+    (void)aircraft.wait(std::clamp<Clock::duration>(next_line - now, Clock::duration::zero(),
+                                                    std::chrono::milliseconds(50)));
     drain(aircraft, a, "AircraftState");
     drain(cue, m, "MotionCue");
     drain(platform, p, "PlatformState");

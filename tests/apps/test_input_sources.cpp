@@ -124,7 +124,7 @@ TEST_CASE("only the driving source may pause the simulation") {
   CHECK(arbitrate(timeouts(), state, in, dt).pause == PauseRequest::toggle);
 }
 
-TEST_CASE("DDS stick signs become the aircraft's; the script's trim stays") {
+TEST_CASE("DDS stick signs become the aircraft's and the script's trim stays") {
   AeroWorks_ControlInput c{};
   c.roll_stick = 1.0;     // full right: right wing down
   c.pitch_stick = 0.5;    // half aft: nose up
@@ -174,7 +174,7 @@ TEST_CASE("MotionInput: at rest before the first sample, held when lost, then wa
   CHECK(d.events.restored_now);
 }
 
-TEST_CASE("a virtual joystick drives when plugged in; unplugged, its controls are held") {
+TEST_CASE("a virtual joystick drives when plugged in and its controls are held when unplugged") {
   aw::comms::Joystick joystick;
   const aw::comms::InputMapping mapping =
       aw::comms::load_input_mapping(std::string(AW_SOURCE_DIR) + "/data/input/default.yaml");

@@ -105,7 +105,7 @@ TEST_CASE("roll: the platform rolls with each onset, returns, and tilts back whe
   CHECK(min_of(window(log, "plat_roll_deg", 15.2, 18.0)) < -0.3);
 }
 
-TEST_CASE("cruise: a trimmed aircraft with no input holds its altitude; the platform rests") {
+TEST_CASE("cruise: a trimmed aircraft with no input holds its altitude and the platform rests") {
   const auto dir = out_dir("cruise");
   REQUIRE(run_aeroworks((source / "data/scenarios/cruise.yaml").string() + " --fast --out " +
                         dir.string()) == 0);

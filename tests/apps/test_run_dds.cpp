@@ -100,6 +100,16 @@ std::vector<double> window(const CsvTable& log, const std::string& name, double 
   return out;
 }
 
+// The value of `name` in the first row at or after t_s.
+double at(const CsvTable& log, const std::string& name, double t_s) {
+  const std::size_t ti = log.index("t_s"), ci = log.index(name);
+  for (const auto& r : log.rows) {
+    if (r[ti] >= t_s) return r[ci];
+  }
+  FAIL("no row at or after t = " << t_s);
+  return 0.0;
+}
+
 double max_abs(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -166,7 +176,7 @@ TEST_CASE("aeroworks monitor sees the state of aeroworks run --dds, as its log h
 }
 
 TEST_CASE(
-    "a ControlInput peer flies the run; killed, its controls are held, then motion washes out") {
+    "a ControlInput peer flies the run, is held when killed, and then the motion washes out") {
   const dds::DdsConfig config = t::loopback_test_config("run-control");
   const auto dir = out_dir("dds-control");
   t::ChildProcess run(run_command(config, free_cruise(dir).string(), dir, {"--duration", "14"}));
@@ -183,7 +193,7 @@ TEST_CASE(
   // rolls right, which the trimmed cruise alone never does (its test: wings level).
   const auto driven = times_where(log, "input_source", [](double v) { return v == 2.0; });
   REQUIRE(driven.size() > 40);
-  CHECK(window(log, "aileron", driven.front(), driven.front())[0] == -1.0);
+  CHECK(at(log, "aileron", driven.front()) == -1.0);
   const auto roll = window(log, "roll_deg", driven.front(), driven.front() + 2.0);
   CHECK(*std::max_element(roll.begin(), roll.end()) > 20.0);
 
@@ -195,7 +205,7 @@ TEST_CASE(
   for (double a : window(log, "aileron", held.front(), log.rows.back()[log.index("t_s")]))
     CHECK(a == -1.0);
   CHECK(gone.front() - held.front() == doctest::Approx(2.0).epsilon(0.02));
-  CHECK(window(log, "motion_state", gone.front() + 0.1, gone.front() + 0.1)[0] == washing_out);
+  CHECK(at(log, "motion_state", gone.front() + 0.1) == washing_out);
   // The wash-out takes 2 s (apps/motion_supervisor.hpp); then the platform rests at neutral
   // until the end of the run parks it.
   const auto washed = times_where(log, "motion_state", [](double v) { return v == washing_out; });

@@ -1,13 +1,18 @@
 // Two hosts of a simulator LAN, made by this test: network namespaces A and B joined by a
 // veth pair with addresses 10.231.0.1/24 and 10.231.0.2/24 that exist only inside them.
-// The publisher runs in B and `aeroworks monitor` in A, both with data/dds/lan.xml, and
-// must find each other by its SPDP multicast discovery. Nothing touches the host's own
-// interfaces; the namespaces (and with them the veth pair) are deleted afterwards.
+// `aeroworks run --dds` runs in B and `aeroworks monitor` in A, both with
+// --dds-config data/dds/lan.xml and AW_DDS_INTERFACE naming their end of the veth pair
+// (the one substitution lan.xml needs), and must find each other by its SPDP multicast
+// discovery. Nothing touches the host's own interfaces; the namespaces (and with them the
+// veth pair) are deleted afterwards.
 #include <doctest/doctest.h>
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "tests/comms/dds/dds_test_support.hpp"
@@ -49,26 +54,25 @@ class TwoHosts {
   bool ok_ = false;
 };
 
-// `ip netns exec NS env CYCLONEDDS_URI=data/dds/XML AW_DDS_INTERFACE=IF command...`
+std::string dds_xml(const std::string& name) {
+  return std::string(AW_SOURCE_DIR) + "/data/dds/" + name;
+}
+
+// `ip netns exec NS env [CYCLONEDDS_URI=data/dds/XML] AW_DDS_INTERFACE=IF command...`;
+// xml empty: the command names its configuration itself (--dds-config).
 std::vector<std::string> in_namespace(const std::string& ns, const std::string& interface,
                                       std::vector<std::string> command,
                                       const std::string& xml = "lan.xml") {
-  std::vector<std::string> argv = {
-      "/usr/bin/env",
-      "ip",
-      "netns",
-      "exec",
-      ns,
-      "env",
-      "CYCLONEDDS_URI=file://" + std::string(AW_SOURCE_DIR) + "/data/dds/" + xml,
-      "AW_DDS_INTERFACE=" + interface};
+  std::vector<std::string> argv = {"/usr/bin/env", "ip", "netns", "exec", ns, "env"};
+  if (!xml.empty()) argv.push_back("CYCLONEDDS_URI=file://" + dds_xml(xml));
+  argv.push_back("AW_DDS_INTERFACE=" + interface);
   argv.insert(argv.end(), command.begin(), command.end());
   return argv;
 }
 
 }  // namespace
 
-TEST_CASE("monitor and publisher on two namespaced hosts find each other with lan.xml") {
+TEST_CASE("aeroworks run --dds and aeroworks monitor on two namespaced hosts meet with lan.xml") {
   const TwoHosts hosts;
   if (!hosts.ok()) {
     MESSAGE(
@@ -78,21 +82,39 @@ TEST_CASE("monitor and publisher on two namespaced hosts find each other with la
   }
   const dds::DdsConfig config = t::loopback_test_config("lan");  // domain and partition only
   const std::string domain = std::to_string(config.domain_id);
+  const std::string out = t::build_path("test-runs/lan-run");
+  std::filesystem::remove_all(out);
 
-  t::ChildProcess peer(
+  // The simulator host: the trimmed cruise at 1000 m, in real time.
+  t::ChildProcess run(
       in_namespace(hosts.b(), "veth-b",
-                   {t::build_path("tests/comms/dds/aw_dds_peer"), "--domain", domain, "--partition",
-                    config.partition, "--rate-hz", "40", "--duration-s", "0"}));
-  REQUIRE(peer.wait_for_line("ready", 5s));
-
-  t::ChildProcess monitor(
-      in_namespace(hosts.a(), "veth-a",
-                   {t::build_path("apps/aeroworks"), "monitor", "--domain", domain, "--partition",
-                    config.partition, "--count", "3", "--duration", "15"}));
-  const auto code = monitor.wait_exit(20s);
+                   {t::build_path("apps/aeroworks"), "run",
+                    std::string(AW_SOURCE_DIR) + "/data/scenarios/cruise.yaml", "--duration", "8",
+                    "--dds", "--dds-config", dds_xml("lan.xml"), "--domain", domain, "--partition",
+                    config.partition, "--out", out, "--quiet"},
+                   ""));
+  // The cockpit display on the other host.
+  t::ChildProcess monitor(in_namespace(
+      hosts.a(), "veth-a",
+      {t::build_path("apps/aeroworks"), "monitor", "--dds-config", dds_xml("lan.xml"), "--domain",
+       domain, "--partition", config.partition, "--count", "3", "--duration", "20"},
+      ""));
+  const auto code = monitor.wait_exit(25s);
   INFO("monitor output: " << monitor.output());
   CHECK(code == 0);
-  CHECK(monitor.output().find("COM OUT OF RANGE PAUSE") != std::string::npos);
+  // What it prints is the run's aircraft: the cruise altitude, 1000 m within the
+  // scenario's own +/-5 m.
+  std::istringstream lines(monitor.output());
+  int heard = 0;
+  for (std::string line; std::getline(lines, line);) {
+    double t_s = 0, alt_m = 0;
+    if (std::sscanf(line.c_str(), "t %lf s alt %lf m", &t_s, &alt_m) != 2) continue;
+    CHECK(alt_m > 995.0);
+    CHECK(alt_m < 1005.0);
+    ++heard;
+  }
+  CHECK(heard == 3);
+  CHECK(run.wait_exit(30s) == 0);
 }
 
 TEST_CASE("a publisher on loopback.xml is not heard from the other namespaced host") {
