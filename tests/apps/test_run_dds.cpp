@@ -54,7 +54,7 @@ std::filesystem::path free_cruise(const std::filesystem::path& dir) {
 // scenario: a file name in data/scenarios, or a path.
 std::vector<std::string> run_command(const dds::DdsConfig& c, const std::string& scenario,
                                      const std::filesystem::path& out,
-                                     std::vector<std::string> extra) {
+                                     std::vector<std::string> extra, bool quiet = true) {
   const std::filesystem::path file = scenario.find('/') == std::string::npos
                                          ? source / "data/scenarios" / scenario
                                          : std::filesystem::path(scenario);
@@ -69,8 +69,8 @@ std::vector<std::string> run_command(const dds::DdsConfig& c, const std::string&
                                    "--partition",
                                    c.partition,
                                    "--out",
-                                   out.string(),
-                                   "--quiet"};
+                                   out.string()};
+  if (quiet) argv.emplace_back("--quiet");
   argv.insert(argv.end(), extra.begin(), extra.end());
   return argv;
 }
@@ -173,13 +173,19 @@ TEST_CASE("aeroworks monitor sees the state of aeroworks run --dds, as its log h
   CHECK(s["dds"]["samples_written"].get<long>() ==
         3 * static_cast<long>(log.rows.size()) + s["dds"]["status_written"].get<long>());
   CHECK(s["dds"]["write_errors"] == 0);
+  // SimStatus: at least every 0.25 s of simulation to the frame (1/40 s), and not much
+  // more often: once more for each change (engaged, parking ...).
+  const double simulated_s = s["simulated_s"].get<double>();
+  CHECK(s["dds"]["status_written"].get<double>() >= simulated_s / (0.25 + 1.0 / 40.0));
+  CHECK(s["dds"]["status_written"].get<double>() <= 4.0 * simulated_s + 10.0);
 }
 
 TEST_CASE(
     "a ControlInput peer flies the run, is held when killed, and then the motion washes out") {
   const dds::DdsConfig config = t::loopback_test_config("run-control");
   const auto dir = out_dir("dds-control");
-  t::ChildProcess run(run_command(config, free_cruise(dir).string(), dir, {"--duration", "14"}));
+  t::ChildProcess run(
+      run_command(config, free_cruise(dir).string(), dir, {"--duration", "14"}, false));
   // Full right roll stick, from a cockpit that then dies without a word.
   t::ChildProcess peer(t::peer_command(config, {"--topics", "control", "--roll-stick", "1",
                                                 "--rate-hz", "50", "--duration-s", "0"}));
@@ -212,6 +218,9 @@ TEST_CASE(
   REQUIRE(washed.back() > gone.front() + 2.5);
   check_neutral(log, gone.front() + 2.1, washed.back());
 
+  // The status line (stdout, not a terminal: one line each 0.25 s) shows both states.
+  CHECK(run.output().find("INPUT HOLD: DDS ControlInput") != std::string::npos);
+  CHECK(run.output().find("INPUT LOST: DDS ControlInput") != std::string::npos);
   const auto s = summary(dir);
   CHECK(s["inputs"]["lost"] == 1);
   CHECK(s["inputs"]["dds_control"]["accepted"].get<long>() > 40);
