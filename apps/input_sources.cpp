@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+
 namespace aw::apps {
 
 const char* to_string(InputSource source) {
@@ -76,8 +78,7 @@ ArbiterDecision arbitrate(const InputTimeouts& timeouts, ArbiterState& state,
 aircraft::ControlInputs controls_from(const AeroWorks_ControlInput& in,
                                       const aircraft::ControlInputs& script) {
   aircraft::ControlInputs u = script;
-  u.pitch_trim = script.elevator + script.pitch_trim;
-  u.elevator = -in.pitch_stick;
+  u.elevator = std::clamp(script.elevator - in.pitch_stick, -1.0, 1.0);
   u.aileron = -in.roll_stick;
   u.rudder = -in.rudder_pedal;
   u.throttle = in.throttle;
@@ -90,8 +91,8 @@ aircraft::ControlInputs controls_from(const AeroWorks_ControlInput& in,
 aircraft::ControlInputs controls_from(const comms::PilotCommands& in,
                                       const aircraft::ControlInputs& script) {
   aircraft::ControlInputs u = script;
-  u.pitch_trim = script.elevator + script.pitch_trim;
-  u.elevator = in.elevator;  // the mapping already gives the aircraft's signs
+  // The mapping already gives the aircraft's signs.
+  u.elevator = std::clamp(script.elevator + in.elevator, -1.0, 1.0);
   u.aileron = in.aileron;
   u.rudder = in.rudder;
   u.throttle = in.throttle;

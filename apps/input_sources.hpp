@@ -16,11 +16,12 @@
 // An outside simulator's MotionInput (--source dds-motion) follows the same hold, then
 // wash-out rule (hold_motion).
 //
-// Controls of an external source: the stick, pedals, throttle, flaps and brakes replace
-// the script's; the script's elevator and pitch trim become the pitch trim, so a centred
-// stick keeps the scenario's trimmed flight. DDS stick signs (IDL: + aft, + right, + right
-// pedal) are turned into the aircraft's (DESIGN.md: + elevator = trailing edge down, and
-// so on): elevator = -pitch_stick, aileron = -roll_stick, rudder = -rudder_pedal.
+// Controls of an external source: the pedals, aileron, throttle, flaps and brakes replace
+// the script's; the stick moves the elevator about the script's (trimmed) elevator,
+// clamped to -1..1, and the script's pitch trim stays, so a centred stick keeps the
+// scenario's trimmed flight. DDS stick signs (IDL: + aft, + right, + right pedal) are
+// turned into the aircraft's (DESIGN.md: + elevator = trailing edge down, and so on):
+// elevator = script - pitch_stick, aileron = -roll_stick, rudder = -rudder_pedal.
 //
 // Times are simulation seconds (dt_s per frame); in a real-time run they are wall seconds.
 // Pure logic: the caller reads the devices and the network.

@@ -124,7 +124,7 @@ TEST_CASE("only the driving source may pause the simulation") {
   CHECK(arbitrate(timeouts(), state, in, dt).pause == PauseRequest::toggle);
 }
 
-TEST_CASE("DDS stick signs become the aircraft's and the script's trim stays") {
+TEST_CASE("DDS stick signs become the aircraft's and the stick moves about the script's trim") {
   AeroWorks_ControlInput c{};
   c.roll_stick = 1.0;     // full right: right wing down
   c.pitch_stick = 0.5;    // half aft: nose up
@@ -140,17 +140,21 @@ TEST_CASE("DDS stick signs become the aircraft's and the script's trim stays") {
   // DESIGN.md: + aileron = right aileron down (rolls left); + elevator = trailing edge down
   // (nose down); + rudder = trailing edge left (yaws left).
   CHECK(u.aileron == -1.0);
-  CHECK(u.elevator == -0.5);
+  CHECK(u.elevator == doctest::Approx(-0.58));  // half aft from the trimmed -0.08
   CHECK(u.rudder == 1.0);
   CHECK(u.throttle == 0.6);
   CHECK(u.flaps_deg == 20.0);
   CHECK(u.brake_left == 0.25);
   CHECK(u.brake_right == 0.75);
-  // A centred stick gives the scenario's total elevator (elevator + trim).
+  // A centred stick keeps the scenario's elevator and trim; full aft stops at -1.
   c.pitch_stick = 0.0;
   const auto centred = controls_from(c, script);
-  CHECK(centred.elevator + centred.pitch_trim ==
-        doctest::Approx(script.elevator + script.pitch_trim));
+  CHECK(centred.elevator == script.elevator);
+  CHECK(centred.pitch_trim == script.pitch_trim);
+  c.pitch_stick = 1.0;
+  CHECK(controls_from(c, script).elevator == -1.0);
+  c.pitch_stick = -1.0;
+  CHECK(controls_from(c, script).elevator == doctest::Approx(0.92));
 }
 
 TEST_CASE("MotionInput: at rest before the first sample, held when lost, then washed out") {

@@ -228,6 +228,39 @@ TEST_CASE(
   CHECK(s["parked"] == true);
 }
 
+TEST_CASE("ControlInput.pause freezes the aircraft and holds the platform until it is cleared") {
+  const dds::DdsConfig config = t::loopback_test_config("run-pause");
+  const auto dir = out_dir("dds-pause");
+  t::ChildProcess peer(
+      t::peer_command(config, {"--topics", "control", "--roll-stick", "0", "--pause-from-s", "5",
+                               "--pause-until-s", "8", "--rate-hz", "50", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  t::ChildProcess run(run_command(config, free_cruise(dir).string(), dir, {"--duration", "10"}));
+  REQUIRE(run.wait_exit(40s) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  // The first block of paused rows (the end of the run pauses again to park).
+  const std::size_t ti = log.index("t_s"), pi = log.index("paused");
+  double from = -1.0, until = -1.0;
+  for (const auto& r : log.rows) {
+    if (r[pi] == 1.0 && from < 0.0) from = r[ti];
+    if (r[pi] == 0.0 && from >= 0.0) break;
+    if (r[pi] == 1.0) until = r[ti];
+  }
+  REQUIRE(from > 0.0);
+  // The peer paused for 3 s (from 5 to 8 s of its own clock).
+  CHECK(until - from == doctest::Approx(3.0).epsilon(0.05));
+  // Frozen: every aircraft and platform value stays exactly as it was when the pause came.
+  for (const char* c : {"alt_m", "lat_deg", "airspeed_mps", "roll_deg", "plat_x_m",
+                        "plat_pitch_deg", "wo_tilt_pitch_deg"}) {
+    CAPTURE(c);
+    const auto v = window(log, c, from, until);
+    CHECK(*std::max_element(v.begin(), v.end()) == *std::min_element(v.begin(), v.end()));
+  }
+  // Resumed: the aircraft flies on (its position moves again).
+  CHECK(at(log, "lat_deg", until + 0.5) != at(log, "lat_deg", until));
+  CHECK(at(log, "paused", until + 0.5) == 0.0);
+}
+
 TEST_CASE("--source dds-motion: a surge specific force gives the washout's surge onset cue") {
   const dds::DdsConfig config = t::loopback_test_config("run-motion");
   const auto dir = out_dir("dds-motion");

@@ -6,6 +6,8 @@
 //   --throttle X           the throttle of its ControlInput samples (tells writers apart)
 //   --roll-stick X         ControlInput of a cockpit in flight: roll stick X, pitch stick,
 //                          pedals, flaps and brakes 0 (throttle as above)
+//   --pause-from-s A --pause-until-s B   ControlInput.pause set from A to B seconds after
+//                          the start (with --roll-stick)
 //   --surge-mps2 X         MotionInput of an outside simulator accelerating forward:
 //                          specific force (X, 0, -g), no rotation, not paused
 //   --echo                 instead: republish every sample heard in the partition P on
@@ -43,6 +45,8 @@ struct Options {
   double throttle = -1;  // < 0: the value of sample_values.hpp
   double roll_stick = std::numeric_limits<double>::quiet_NaN();  // NaN: sample_values.hpp
   double surge_mps2 = std::numeric_limits<double>::quiet_NaN();  // NaN: sample_values.hpp
+  double pause_from_s = std::numeric_limits<double>::infinity();
+  double pause_until_s = std::numeric_limits<double>::infinity();
   bool echo = false;
 };
 
@@ -149,6 +153,8 @@ int run(const Options& o) {
       if (!std::isnan(o.roll_stick)) {
         c.pitch_stick = c.rudder_pedal = c.flaps_deg = c.brake_left = c.brake_right = 0.0;
         c.roll_stick = o.roll_stick;
+        const double since_s = std::chrono::duration<double>(clock::now() - start).count();
+        c.pause = since_s >= o.pause_from_s && since_s < o.pause_until_s;
       }
       spoil(c, o.bad);
       control->write(c);
@@ -189,6 +195,8 @@ int main(int argc, char** argv) {
   app.add_option("--identity", o.identity);
   app.add_option("--throttle", o.throttle);
   app.add_option("--roll-stick", o.roll_stick)->check(CLI::Range(-1.0, 1.0));
+  app.add_option("--pause-from-s", o.pause_from_s);
+  app.add_option("--pause-until-s", o.pause_until_s);
   app.add_option("--surge-mps2", o.surge_mps2)->check(CLI::Range(-50.0, 50.0));
   app.add_flag("--echo", o.echo);
   CLI11_PARSE(app, argc, argv);
