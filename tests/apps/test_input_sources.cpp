@@ -190,6 +190,7 @@ TEST_CASE("a virtual joystick drives when plugged in and its controls are held w
     const auto p = aw::comms::map_controls(mapping, joystick.poll(), memory);
     in.joystick.live = p.device_connected;
     in.joystick.controls = controls_from(p, in.script);
+    in.joystick.pause = p.pause_pressed ? PauseRequest::toggle : PauseRequest::none;
     return arbitrate(timeouts(), state, in, dt);
   };
   CHECK(frame().source == InputSource::script);  // nothing plugged in yet
@@ -205,6 +206,12 @@ TEST_CASE("a virtual joystick drives when plugged in and its controls are held w
   ArbiterDecision d = frame();
   CHECK(d.source == InputSource::joystick);
   CHECK(d.controls.aileron == doctest::Approx(-1.0));  // right roll: right aileron up
+  // default.yaml: pause on button 7, a toggle on the press only.
+  REQUIRE(SDL_JoystickSetVirtualButton(stick, 7, 1) == 0);
+  CHECK(frame().pause == PauseRequest::toggle);
+  CHECK(frame().pause == PauseRequest::none);  // still held down
+  REQUIRE(SDL_JoystickSetVirtualButton(stick, 7, 0) == 0);
+  CHECK(frame().pause == PauseRequest::none);
 
   SDL_JoystickClose(stick);
   for (int i = 0; i < SDL_NumJoysticks(); ++i) {
