@@ -1,13 +1,17 @@
+// aeroworks monitor: the reference cockpit display. Subscribes to the simulator's state
+// topics (their meanings: apps/dds_publish.hpp) and prints a live line a few times a second.
 #include "apps/commands.hpp"
 
 #include <fmt/core.h>
 #include <fmt/os.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -29,6 +33,7 @@ constexpr int exit_nothing_heard = 3;
 struct MonitorOptions {
   int domain = 0;
   std::string partition = "aeroworks";
+  std::string dds_config;  // empty: $CYCLONEDDS_URI, else data/dds/loopback.xml
   std::string record_csv;
   long count = 0;             // lines to print; 0: no limit
   std::string duration_text;  // as typed, with an optional unit suffix
@@ -113,6 +118,8 @@ int run_monitor(const MonitorOptions& o) {
   dds::DdsConfig config;
   config.domain_id = static_cast<dds_domainid_t>(o.domain);
   config.partition = o.partition;
+  if (!o.dds_config.empty())
+    config.cyclone_config = "file://" + std::filesystem::absolute(o.dds_config).string();
   if (!o.secure_dir.empty()) config.security = dds::security_files_in(o.secure_dir, o.identity);
   const dds::Participant participant(config);
   const dds::Reader<AeroWorks_AircraftState> aircraft(participant);
@@ -158,8 +165,10 @@ int run_monitor(const MonitorOptions& o) {
   while (!interrupted) {
     const auto now = Clock::now();
     if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s)) break;
-    // Sleep on the aircraft stream, the fastest one, but never past the next line.
-    (void)aircraft.wait(std::min<Clock::duration>(next_line - now, std::chrono::milliseconds(50)));
+    // Sleep on the aircraft stream, the fastest one, but never past the next line (and not
+    // at all when that line is already due: a negative timeout is a bad parameter to DDS).
+    (void)aircraft.wait(std::clamp<Clock::duration>(next_line - now, Clock::duration::zero(),
+                                                    std::chrono::milliseconds(50)));
     drain(aircraft, a, "AircraftState");
     drain(cue, m, "MotionCue");
     drain(platform, p, "PlatformState");
@@ -212,6 +221,9 @@ void register_monitor_command(CLI::App& app, int& exit_code) {
       "cockpit display). Network: data/dds/loopback.xml unless CYCLONEDDS_URI is set.");
   cmd->add_option("--domain", options->domain, "DDS domain id")->check(CLI::Range(0, 230));
   cmd->add_option("--partition", options->partition, "DDS partition");
+  cmd->add_option("--dds-config", options->dds_config,
+                  "Cyclone DDS XML file (default: $CYCLONEDDS_URI, else data/dds/loopback.xml)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--record", options->record_csv,
                   "record every sample of every topic to this CSV file "
                   "(columns receive_time_s,source_unix_time_s,topic,field,value)");
