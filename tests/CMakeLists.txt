@@ -10,6 +10,14 @@ function(aw_add_test_suite name)
   target_compile_definitions(test_${name} PRIVATE
     AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AW_BINARY_DIR="${PROJECT_BINARY_DIR}")
   aw_target_warnings(test_${name})
+  # doctest_discover_tests splits a test name at ';' into CTest tests that run nothing and
+  # pass: such a name is refused here rather than silently never run.
+  foreach(source IN LISTS ARG_SOURCES)
+    file(STRINGS "${source}" bad REGEX "TEST_CASE\\(\"[^\"]*;")
+    if(bad)
+      message(FATAL_ERROR "${source}: a TEST_CASE name contains ';' (CTest would split it): ${bad}")
+    endif()
+  endforeach()
   doctest_discover_tests(test_${name}
     TEST_PREFIX "${name}: "
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"

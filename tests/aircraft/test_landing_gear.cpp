@@ -65,7 +65,7 @@ TEST_CASE("the normal force of each point is k times its penetration when at res
   CHECK(out.moment_b_nm.x() == doctest::Approx(e.moment.x()).scale(1.0));
 }
 
-TEST_CASE("a point above the runway feels nothing; its root changes sign at touchdown") {
+TEST_CASE("a point above the runway feels nothing and its root changes sign at touchdown") {
   const GearParams g = c172_gear();
   const double touch = g.points[1].position_m.z();  // CG height at which the left main touches
   CHECK(contact_height_m(g, g.points[1], level_at(touch + 0.1), Eigen::Vector3d::Zero(), 0.0) ==
@@ -88,7 +88,7 @@ TEST_CASE("the damper adds c times the sink rate and never pulls") {
   CHECK(out.force_b_n.z() == doctest::Approx(0.0));
 }
 
-TEST_CASE("rolling friction opposes the motion; a left brake yaws the aircraft left") {
+TEST_CASE("rolling friction opposes the motion and a left brake yaws the aircraft left") {
   const GearParams g = c172_gear();
   const double h = g.points.at(1).position_m.z() - 0.01;
   FlightCondition fc = level_at(h);

@@ -53,7 +53,7 @@ TEST_CASE("an equation without a root is reported, not answered") {
   CHECK_FALSE(res.message.empty());
 }
 
-TEST_CASE("points the residual cannot evaluate shorten the step; exceptions end the solve") {
+TEST_CASE("points the residual cannot evaluate shorten the step and exceptions end the solve") {
   // sqrt is defined only for x >= 0; a full Newton step from x = 4 on x^2 - 1 would go
   // below zero on a poor model; here the residual refuses negative x.
   const Residual guarded = [](const Eigen::VectorXd& x, Eigen::VectorXd& r) {

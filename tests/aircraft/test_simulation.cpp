@@ -315,7 +315,7 @@ TEST_CASE("an event far from the ground, inside one long interval, is still foun
   CHECK(event_guard_m(NAN, NAN) == 20.0);
 }
 
-TEST_CASE("a force model's root lands a step on its event; failures become errors") {
+TEST_CASE("a force model's root lands a step on its event and failures become errors") {
   // An event at 900 m height (as a wheel touching would be): one root return on the way
   // down, and the fall itself is unchanged.
   class Marker : public ForceModel {
@@ -415,7 +415,7 @@ TEST_CASE("turbulence in a flight: air-relative velocity only, reproducible from
   CHECK(gust.norm() < 10.0);
 }
 
-TEST_CASE("an aircraft in turbulence gets rotational gusts; BDF flies it without restarts") {
+TEST_CASE("an aircraft in turbulence gets rotational gusts and BDF flies it without restarts") {
   // The SportStar (BDF) at 300 m in moderate turbulence: the gusts change every frame
   // from the start, so every frame ends on a step and none restarts; the aerodynamics
   // receive (p_g, q_g, r_g) over its

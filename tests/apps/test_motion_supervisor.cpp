@@ -57,7 +57,7 @@ TEST_CASE("pause holds the pose and resume continues from it") {
   CHECK(m.step(cue, 0.025).roll_rad == 0.1);
 }
 
-TEST_CASE("a lost input washes out to neutral and stays; park ends parked") {
+TEST_CASE("a lost input washes out to neutral and stays, and park ends parked") {
   MotionSupervisor m(lowered(), {0.1, 0.5, 1.0});
   m.engage();
   Pose cue;
