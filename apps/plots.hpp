@@ -27,7 +27,9 @@ struct PlotAxis {
   std::string style = "lines";  // gnuplot's "with" clause: lines, linespoints, ...
 };
 
-// The gnuplot script that draws `panels` from `csv` into stem.png and stem.svg in `dir`.
+// The gnuplot script that draws `panels` from `csv` into stem.png and stem.svg in `dir`;
+// the plotted columns are copied into the script, which thus re-runs on its own. Throws
+// when the CSV cannot be read or lacks a column.
 std::string gnuplot_script(const std::filesystem::path& csv, const std::filesystem::path& dir,
                            const std::string& stem, const std::vector<PlotPanel>& panels,
                            const PlotAxis& x = {});
