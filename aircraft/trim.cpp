@@ -17,7 +17,18 @@ namespace aw::aircraft {
 namespace {
 
 // The unknowns a trim solves for, in the order they sit in the solver's vector.
-enum class Unknown { alpha, theta, throttle, elevator, phi, beta, aileron, rudder, altitude };
+enum class Unknown {
+  alpha,
+  theta,
+  throttle,
+  elevator,
+  phi,
+  beta,
+  aileron,
+  rudder,
+  altitude,
+  creep
+};
 
 struct Formulation {
   std::vector<Unknown> unknowns;
@@ -49,7 +60,11 @@ int gear_points_on_ground(const Aircraft& aircraft, const FlightCondition& fc) {
 Formulation formulate(const TrimTarget& t) {
   Formulation f;
   if (t.kind == TrimKind::ground) {
-    f.unknowns = {Unknown::altitude, Unknown::theta, Unknown::phi};
+    // The wheels' friction is regularised (it grows with the slip over slip_speed_mps), so
+    // thrust against set brakes is held at a creep speed, not at rest: without it the
+    // trim would miss the brakes' force and its pitching moment, and the aircraft would
+    // rock forward onto its nose wheel when the run starts.
+    f.unknowns = {Unknown::altitude, Unknown::theta, Unknown::phi, Unknown::creep};
     return f;
   }
   f.unknowns = {Unknown::alpha, Unknown::theta, Unknown::elevator};
@@ -78,6 +93,7 @@ double typical(Unknown u) {
     case Unknown::aileron:
     case Unknown::rudder: return 0.5;
     case Unknown::altitude: return 0.1;
+    case Unknown::creep: return 0.01;
   }
   return 1.0;
 }
@@ -85,6 +101,7 @@ double typical(Unknown u) {
 // A point of the search: every quantity that defines the candidate state.
 struct Candidate {
   double alpha = 0.05, beta = 0.0, theta = 0.05, phi = 0.0, altitude = 0.0;
+  double creep_mps = 0.0;  // ground trims: forward speed at which the friction holds the thrust
   ControlInputs controls;
 };
 
@@ -102,6 +119,7 @@ Candidate from_vector(const Formulation& f, const Candidate& base, const Eigen::
       case Unknown::aileron: c.controls.aileron = v; break;
       case Unknown::rudder: c.controls.rudder = v; break;
       case Unknown::altitude: c.altitude = v; break;
+      case Unknown::creep: c.creep_mps = v; break;
     }
   }
   return c;
@@ -121,6 +139,7 @@ Eigen::VectorXd to_vector(const Formulation& f, const Candidate& c) {
       case Unknown::aileron: v = c.controls.aileron; break;
       case Unknown::rudder: v = c.controls.rudder; break;
       case Unknown::altitude: v = c.altitude; break;
+      case Unknown::creep: v = c.creep_mps; break;
     }
     x[static_cast<Eigen::Index>(i)] = v;
   }
@@ -140,9 +159,13 @@ InitialCondition initial_condition(const TrimTarget& t, const Candidate& c) {
   ic.position = {t.lat_rad, t.lon_rad, t.kind == TrimKind::ground ? c.altitude : t.altitude_m};
   ic.attitude = {c.phi, c.theta, t.heading_rad};
   ic.velocity_axes = InitialCondition::VelocityAxes::body;
-  const double v = t.kind == TrimKind::ground ? 0.0 : t.airspeed_mps;
-  ic.velocity_mps = {v * std::cos(c.alpha) * std::cos(c.beta), v * std::sin(c.beta),
-                     v * std::sin(c.alpha) * std::cos(c.beta)};
+  if (t.kind == TrimKind::ground) {
+    ic.velocity_mps = {c.creep_mps, 0.0, 0.0};
+  } else {
+    const double v = t.airspeed_mps;
+    ic.velocity_mps = {v * std::cos(c.alpha) * std::cos(c.beta), v * std::sin(c.beta),
+                       v * std::sin(c.alpha) * std::cos(c.beta)};
+  }
   const double psi_dot = t.kind == TrimKind::turn ? t.turn_rate_radps : 0.0;
   const double theta_dot = t.kind == TrimKind::pull_up ? t.pull_up_radps : 0.0;
   ic.omega_b_radps = body_rates(c.phi, c.theta, theta_dot, psi_dot);
@@ -190,6 +213,7 @@ void residuals(const Formulation& f, const TrimTarget& t, const Evaluated& e, Ei
     r[i++] = a_ned.z();
     r[i++] = d.omega_dot_b_radps2.y();
     r[i++] = d.omega_dot_b_radps2.x();
+    r[i++] = d.v_b_dot_mps2.x();
     return;
   }
   r[i++] = d.v_b_dot_mps2.x();
@@ -268,7 +292,14 @@ std::string quantity_text(double v, const char* unit) {
 // Names the limit that stops a failed trim, from where the search ended.
 std::string explain_failure(const Aircraft& aircraft, const Environment& env, const TrimTarget& t,
                             const Candidate& c, const std::string& why) {
-  if (t.kind == TrimKind::ground) return "no resting attitude on the gear (" + why + ")";
+  if (t.kind == TrimKind::ground) {
+    if (std::abs(c.creep_mps) > 0.5) {
+      return "the wheels' friction cannot hold the thrust at throttle " +
+             quantity_text(c.controls.throttle, "(set the brakes or reduce power)") + " (" + why +
+             ")";
+    }
+    return "no resting attitude on the gear (" + why + ")";
+  }
   const std::string speed = quantity_text(t.airspeed_mps, "m/s");
   const bool stalled = past_maximum_lift(aircraft, env, t, c);
   const auto at_limit = [](double x, double lo, double hi) {
@@ -328,7 +359,8 @@ Candidate first_guess(const Aircraft& aircraft, const Environment& env, const Tr
   c.beta = t.kind == TrimKind::sideslip ? t.beta_rad : 0.0;
   if (t.kind == TrimKind::ground) {
     c.controls.throttle = t.throttle.value_or(0.0);
-    c.controls.brake_left = c.controls.brake_right = 1.0;
+    c.controls.brake_left = t.brake_left;
+    c.controls.brake_right = t.brake_right;
     // Level, at the height where the gear carries the weight: bisection on the vertical
     // acceleration between a height with every wheel in the air and one well compressed,
     // so Newton starts on the branch of the aircraft standing on its wheels.

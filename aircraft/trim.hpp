@@ -42,7 +42,8 @@ struct TrimTarget {
   double beta_rad = 0.0;           // sideslip
   std::optional<double> throttle;  // fixed throttle: gamma is solved
   double flaps_deg = 0.0;
-  double ground_elevation_m = 0.0;  // the ground below (ground trims stand on it)
+  double ground_elevation_m = 0.0;             // the ground below (ground trims stand on it)
+  double brake_left = 1.0, brake_right = 1.0;  // ground trims: the brakes as set
 };
 
 struct TrimResult {

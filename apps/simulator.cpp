@@ -123,7 +123,11 @@ void Simulator::start_aircraft() {
     t.flaps_deg = in.controls.flaps_deg;
     t.gamma_rad = in.flight_path_deg * units::deg;
     t.ground_elevation_m = environment_.ground_elevation_m;
-    if (t.kind == ac::TrimKind::ground) t.throttle = in.controls.throttle;
+    if (t.kind == ac::TrimKind::ground) {
+      t.throttle = in.controls.throttle;
+      t.brake_left = in.controls.brake_left;
+      t.brake_right = in.controls.brake_right;
+    }
     trimmed = ac::trim(setup_.aircraft, t);
     if (!trimmed->converged) {
       throw std::runtime_error(sc.file + ": initial trim failed: " + trimmed->message);

@@ -197,3 +197,44 @@ TEST_CASE("a flight trim with the wheels in the runway fails and says so") {
   CHECK_MESSAGE(r.message.find("the gear touches the ground") != std::string::npos, r.message);
   CHECK_FALSE(r.residual_norm < 1.0);  // no small residual for a point never evaluated
 }
+
+TEST_CASE("at power against set brakes the ground trim is where the aircraft stays") {
+  // Thrust against the brakes pitches the aircraft onto its nose wheel; the trim must
+  // include the brakes' force (held at a creep speed by the regularised friction), or
+  // the run starts by rocking forward.
+  const Aircraft sportstar = load_aircraft(AW_SOURCE_DIR "/data/aircraft/sportstar.yaml");
+  TrimTarget target;
+  target.kind = TrimKind::ground;
+  target.ground_elevation_m = 237.0;
+  target.throttle = 0.8;
+  const TrimResult r = trim(sportstar, target);
+  REQUIRE_MESSAGE(r.converged, r.message);
+  CHECK(r.controls.brake_left == 1.0);
+  Simulation sim(sportstar.params, sportstar.forces, r.initial, {{0, 0, 0}, {}, 237.0}, r.controls);
+  sim.set_state(0.0, r.state, r.model_x);
+  const AircraftState s0 = sim.state();
+  sim.advance_to(5.0, r.controls);
+  const AircraftState s1 = sim.state();
+  CHECK(std::abs(s1.euler.pitch_rad - s0.euler.pitch_rad) < 0.005 * units::deg);
+  CHECK(std::abs(s1.position.alt_m - s0.position.alt_m) < 1e-4);
+  CHECK(s1.v_ned_mps.norm() < 0.01);  // a creep of millimetres per second at most
+  // Less power, less nose-down pitch: the thrust line above the wheels pitches it down.
+  target.throttle = 0.0;
+  const TrimResult idle = trim(sportstar, target);
+  REQUIRE_MESSAGE(idle.converged, idle.message);
+  CHECK(idle.theta_rad > r.theta_rad);
+}
+
+TEST_CASE("without brakes full power cannot be held on the ground and the trim says so") {
+  const Aircraft sportstar = load_aircraft(AW_SOURCE_DIR "/data/aircraft/sportstar.yaml");
+  TrimTarget target;
+  target.kind = TrimKind::ground;
+  target.throttle = 1.0;
+  TrimResult r = trim(sportstar, target);
+  REQUIRE(r.converged);  // the brakes are set by default
+  // Rolling friction alone (0.02-0.05 of the weight) is far below the static thrust.
+  target.brake_left = target.brake_right = 0.0;
+  r = trim(sportstar, target);
+  CHECK_FALSE(r.converged);
+  CHECK_MESSAGE(r.message.find("friction cannot hold the thrust") != std::string::npos, r.message);
+}
