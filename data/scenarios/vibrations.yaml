@@ -1,10 +1,12 @@
 # High-frequency vibrations (thesis 8.7.2): runway rumble, then turbulence. The take-off of
 # takeoff.yaml on a rough grass-like runway (a 1.5 cm, 5 m profile: 3-5 Hz at rotation
-# speed), then moderate Dryden turbulence from 10 s after lift-off. The thesis's
+# speed), then light Dryden turbulence, translational and rotational, from 10 s after
+# lift-off (moderate turbulence, whose roll gusts reach 7 deg/s rms at 20 m over an 8.65 m
+# span, rolls the light aircraft past the desktop platform's limits). The thesis's
 # expectations: high-frequency cues in heave and, smaller, in surge, passed by the
 # high-pass filters to the platform's z and x; the tilt channel, behind its low-pass
 # filter and rate limit, unaffected.
-description: SportStar take-off on a rough runway, then a climb in moderate turbulence
+description: SportStar take-off on a rough runway, then a climb in light turbulence
 aircraft: ../aircraft/sportstar.yaml
 washout: ../washout/classical.yaml
 platform: ../platform/aeroworks-model.yaml
@@ -21,7 +23,7 @@ initial:
 runway: {roughness_amplitude_m: 0.015, roughness_wavelength_m: 5}
 events:
   - {t_s: 5, event: release_brakes}
-  - {t_s: 35, event: turbulence, level: moderate}
+  - {t_s: 35, event: turbulence, level: light}
 inputs:
   - {t_s: 5, control: throttle, ramp: 1.0, duration_s: 2}
   # Rotate at about 48 KIAS (24.5 m/s), the SportStar's 45-50 KIAS: back stick lifts the
