@@ -25,6 +25,7 @@
 #include "apps/frame_pacer.hpp"
 #include "apps/input_sources.hpp"
 #include "apps/plots.hpp"
+#include "apps/realtime.hpp"
 #include "apps/run_log.hpp"
 #include "apps/signals.hpp"
 #include "apps/simulator.hpp"
@@ -45,6 +46,8 @@ struct RunOptions {
   std::string aircraft, washout, platform;
   std::optional<double> duration_s, rate_hz;
   bool fast = false, quiet = false;
+  bool realtime = false;
+  int rt_priority = 50;
   std::string out_dir;
   std::string serial;
   // Inputs and DDS (README, "aeroworks run": inputs and DDS).
@@ -268,6 +271,14 @@ int run(const RunOptions& o) {
   }
 
   install_stop_handlers();
+  RealtimeScheduling scheduling;
+  if (o.realtime && !o.fast) {
+    scheduling = enable_realtime(o.rt_priority);
+    if (!scheduling.problem.empty()) {
+      fmt::print(stderr, "aeroworks run: --realtime: {}; the rest is in force\n",
+                 scheduling.problem);
+    }
+  }
   FramePacer pacer(sc.rate_hz);
   pacer.set_fast(o.fast);
   const bool terminal = !o.quiet && isatty(STDOUT_FILENO);
@@ -275,6 +286,9 @@ int run(const RunOptions& o) {
   for (const Event& e : events_between(sc, -1.0, 0.0)) sim.apply(e);
 
   std::vector<double> row, compute_s;
+  // The frame count, plus the parking at the end: the timing series then grows without
+  // reallocating in the loop (a long run still may, past this).
+  compute_s.reserve(static_cast<std::size_t>(sc.duration_s * sc.rate_hz) + 1024);
   std::vector<comms::maestro::Target> targets;  // reused: no allocation in the frame loop
   targets.reserve(6);
   std::string stop_reason = "end of scenario";
@@ -479,7 +493,12 @@ int run(const RunOptions& o) {
                  {"overruns", pacer.overruns()},
                  {"fast", o.fast},
                  {"wall_s", wall_s},
-                 {"real_time_factor", wall_s > 0.0 ? sim.last().t_s / wall_s : 0.0}};
+                 {"real_time_factor", wall_s > 0.0 ? sim.last().t_s / wall_s : 0.0},
+                 {"scheduling",
+                  {{"policy", scheduling.fifo ? "SCHED_FIFO" : "SCHED_OTHER"},
+                   {"priority", scheduling.fifo ? scheduling.priority : 0},
+                   {"memory_locked", scheduling.locked},
+                   {"problem", scheduling.problem}}}};
   if (maestro) {
     s["serial"] = {{"device", o.serial},
                    {"frames_sent", serial_sent},
@@ -546,6 +565,12 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(20.0, 1000.0));
   cmd->add_flag("--fast", o->fast, "Run as fast as possible (batch), with a progress bar");
   cmd->add_flag("--quiet", o->quiet, "No status line");
+  cmd->add_flag("--realtime", o->realtime,
+                "Run the frame loop under SCHED_FIFO with its memory locked (needs root or "
+                "CAP_SYS_NICE and CAP_IPC_LOCK; else runs on at normal priority)");
+  cmd->add_option("--rt-priority", o->rt_priority, "SCHED_FIFO priority with --realtime")
+      ->check(CLI::Range(1, 99))
+      ->capture_default_str();
   cmd->add_option("--out", o->out_dir,
                   "Folder for log.csv, summary.json and plots (default out/SCENARIO)");
   cmd->add_option("--serial", o->serial, "Serial device of the Pololu Maestro (e.g. /dev/ttyACM0)");

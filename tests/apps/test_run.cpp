@@ -14,7 +14,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -252,4 +254,65 @@ TEST_CASE("SIGTERM mid-run parks the platform and leaves a complete, readable lo
   REQUIRE(log.rows.size() > 40);
   CHECK(log.rows.back()[log.index("motion_state")] == 0.0);  // parked
   CHECK(s["timing"]["overruns"].get<int>() >= 0);
+}
+
+namespace {
+
+// The scheduling policy of a process as the kernel reports it (proc(5): field 41 of
+// /proc/PID/stat; 1 is SCHED_FIFO), and its locked memory (VmLck, kB).
+int scheduling_policy(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));  // field 3 onwards
+  std::string f;
+  for (int i = 3; i <= 41 && fields >> f; ++i) {
+    if (i == 41) return std::stoi(f);
+  }
+  return -1;
+}
+long locked_kb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("VmLck:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+// Whether this process holds a capability (capabilities(7): bit n of CapEff).
+bool has_capability(int bit) {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("CapEff:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> bit) & 1;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or says why not") {
+  const auto dir = out_dir("realtime");
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string scenario = (source / "data/scenarios/cruise.yaml").string();
+    const std::string out = dir.string();
+    execl(AW_AEROWORKS, AW_AEROWORKS, "run", scenario.c_str(), "--out", out.c_str(), "--quiet",
+          "--realtime", "--rt-priority", "20", "--duration", "3", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));  // in the frame loop
+  const int policy = scheduling_policy(pid);
+  const long locked = locked_kb(pid);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  const auto sched = summary(dir)["timing"]["scheduling"];
+  // What the run reports is what the kernel saw, either way.
+  CHECK((policy == 1) == (sched["policy"] == "SCHED_FIFO"));
+  CHECK((locked > 0) == sched["memory_locked"].get<bool>());
+  if (policy == 1) CHECK(sched["priority"] == 20);
+  if (policy != 1 || locked <= 0) CHECK_FALSE(sched["problem"].get<std::string>().empty());
+  // With CAP_SYS_NICE (root, usually) SCHED_FIFO must take effect.
+  if (has_capability(23)) CHECK(policy == 1);
 }
