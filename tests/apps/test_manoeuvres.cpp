@@ -14,21 +14,16 @@
 #include <vector>
 
 #include "apps/csv_log.hpp"
+#include "tests/apps/run_log_support.hpp"
 
 using aw::apps::CsvTable;
 using aw::apps::read_csv;
+using namespace aw::apps::testing;
 
 namespace {
 
 const std::filesystem::path source = AW_SOURCE_DIR;
 constexpr double g = 9.80665;
-
-std::filesystem::path out_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(AW_BINARY_DIR) / "test-runs" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 CsvTable fly(const std::filesystem::path& scenario, const std::filesystem::path& dir) {
   const std::string cmd = std::string("\"") + AW_AEROWORKS + "\" run " + scenario.string() +
@@ -39,22 +34,6 @@ CsvTable fly(const std::filesystem::path& scenario, const std::filesystem::path&
   return read_csv(dir / "log.csv");
 }
 
-// Values of a column over the time window [t0, t1].
-std::vector<double> window(const CsvTable& t, const std::string& column, double t0, double t1) {
-  const std::size_t ti = t.index("t_s"), ci = t.index(column);
-  std::vector<double> out;
-  for (const auto& r : t.rows) {
-    if (r[ti] >= t0 && r[ti] <= t1) out.push_back(r[ci]);
-  }
-  REQUIRE(out.size() > 2);
-  return out;
-}
-double max_of(const std::vector<double>& v) {
-  return *std::max_element(v.begin(), v.end());
-}
-double min_of(const std::vector<double>& v) {
-  return *std::min_element(v.begin(), v.end());
-}
 double range_of(const std::vector<double>& v) {
   return max_of(v) - min_of(v);
 }

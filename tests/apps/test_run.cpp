@@ -22,45 +22,38 @@
 #include <vector>
 
 #include "apps/csv_log.hpp"
+#include "tests/apps/run_log_support.hpp"
 
 using aw::apps::CsvTable;
 using aw::apps::read_csv;
+using namespace aw::apps::testing;
 
 namespace {
 
 const std::filesystem::path source = AW_SOURCE_DIR;
 
-std::filesystem::path out_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(AW_BINARY_DIR) / "test-runs" / name;
-  std::filesystem::remove_all(dir);
-  return dir;
+// `aeroworks run` of the cruise scenario in real time, as a child process.
+pid_t spawn_cruise(const std::filesystem::path& dir, std::vector<std::string> extra) {
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::vector<std::string> args = {
+        AW_AEROWORKS, "run",        (source / "data/scenarios/cruise.yaml").string(),
+        "--out",      dir.string(), "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(AW_AEROWORKS, argv.data());
+    _exit(127);
+  }
+  return pid;
 }
 
 int run_aeroworks(const std::string& args) {
   const std::string cmd = std::string("\"") + AW_AEROWORKS + "\" run " + args + " --quiet";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-// Values of a column over a time window [t0, t1].
-std::vector<double> window(const CsvTable& t, const std::string& column, double t0, double t1) {
-  const std::size_t ti = t.index("t_s"), ci = t.index(column);
-  std::vector<double> out;
-  for (const auto& r : t.rows) {
-    if (r[ti] >= t0 && r[ti] <= t1) out.push_back(r[ci]);
-  }
-  return out;
-}
-double max_of(const std::vector<double>& v) {
-  return *std::max_element(v.begin(), v.end());
-}
-double min_of(const std::vector<double>& v) {
-  return *std::min_element(v.begin(), v.end());
-}
-
-nlohmann::json summary(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  return nlohmann::json::parse(in);
 }
 
 }  // namespace
@@ -231,15 +224,7 @@ TEST_CASE(
 
 TEST_CASE("SIGTERM mid-run parks the platform and leaves a complete, readable log") {
   const auto dir = out_dir("sigterm");
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string scenario = (source / "data/scenarios/cruise.yaml").string();
-    const std::string out = dir.string();
-    execl(AW_AEROWORKS, AW_AEROWORKS, "run", scenario.c_str(), "--out", out.c_str(), "--quiet",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = spawn_cruise(dir, {});
   std::this_thread::sleep_for(std::chrono::milliseconds(5000));  // engaged and running
   REQUIRE(kill(pid, SIGTERM) == 0);
   int status = 0;
@@ -291,15 +276,7 @@ bool has_capability(int bit) {
 
 TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or says why not") {
   const auto dir = out_dir("realtime");
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string scenario = (source / "data/scenarios/cruise.yaml").string();
-    const std::string out = dir.string();
-    execl(AW_AEROWORKS, AW_AEROWORKS, "run", scenario.c_str(), "--out", out.c_str(), "--quiet",
-          "--realtime", "--rt-priority", "20", "--duration", "3", static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = spawn_cruise(dir, {"--realtime", "--rt-priority", "20", "--duration", "3"});
   std::this_thread::sleep_for(std::chrono::milliseconds(2000));  // in the frame loop
   const int policy = scheduling_policy(pid);
   const long locked = locked_kb(pid);

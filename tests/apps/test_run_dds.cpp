@@ -17,24 +17,20 @@
 #include <vector>
 
 #include "apps/csv_log.hpp"
+#include "tests/apps/run_log_support.hpp"
 #include "tests/comms/dds/dds_test_support.hpp"
 
 namespace dds = aw::comms::dds;
 namespace t = aw::comms::dds::testing;
 using aw::apps::CsvTable;
 using aw::apps::read_csv;
+using namespace aw::apps::testing;
 using namespace std::chrono_literals;
 
 namespace {
 
 const std::filesystem::path source = AW_SOURCE_DIR;
 const std::string loopback_xml = (source / "data/dds/loopback.xml").string();
-
-std::filesystem::path out_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(AW_BINARY_DIR) / "test-runs" / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
 
 // cruise.yaml without its expect limits, beside the run's output: an outside pilot who
 // rolls the aircraft is not a failed cruise. Its file paths point back into data/.
@@ -75,11 +71,6 @@ std::vector<std::string> run_command(const dds::DdsConfig& c, const std::string&
   return argv;
 }
 
-nlohmann::json summary(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  return nlohmann::json::parse(in);
-}
-
 // The rows whose column `name` satisfies `pred`, as their times.
 template <class Pred>
 std::vector<double> times_where(const CsvTable& log, const std::string& name, Pred pred) {
@@ -87,15 +78,6 @@ std::vector<double> times_where(const CsvTable& log, const std::string& name, Pr
   std::vector<double> out;
   for (const auto& r : log.rows) {
     if (pred(r[ci])) out.push_back(r[ti]);
-  }
-  return out;
-}
-
-std::vector<double> window(const CsvTable& log, const std::string& name, double t0, double t1) {
-  const std::size_t ti = log.index("t_s"), ci = log.index(name);
-  std::vector<double> out;
-  for (const auto& r : log.rows) {
-    if (r[ti] >= t0 && r[ti] <= t1) out.push_back(r[ci]);
   }
   return out;
 }
