@@ -290,23 +290,29 @@ TEST_CASE("a control ramp held per frame follows the exact solution") {
   }
 }
 
+namespace {
+
+// A force model with no force and one root: the height 900 m, as a wheel touching would be.
+class MarkerAt900m : public ForceModel {
+ public:
+  Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
+                  std::span<double>) const override {
+    return {};
+  }
+  std::size_t root_count() const override { return 1; }
+  void roots(const FlightCondition& c, std::span<const double>,
+             std::span<double> g) const override {
+    g[0] = c.altitude_m - 900.0;
+  }
+};
+
+}  // namespace
+
 TEST_CASE("an event far from the ground, inside one long interval, is still found") {
   // The marker root lies 100 m below a body at 1000 m: outside the band where roots are
   // watched, so the interval is integrated again once its sign change shows.
-  class Marker : public ForceModel {
-   public:
-    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
-                    std::span<double>) const override {
-      return {};
-    }
-    std::size_t root_count() const override { return 1; }
-    void roots(const FlightCondition& c, std::span<const double>,
-               std::span<double> g) const override {
-      g[0] = c.altitude_m - 900.0;
-    }
-  };
-  Simulation sim(body(EarthModel::flat, asymmetric), std::make_shared<Marker>(), at_height(1000.0),
-                 no_ground());
+  Simulation sim(body(EarthModel::flat, asymmetric), std::make_shared<MarkerAt900m>(),
+                 at_height(1000.0), no_ground());
   for (int k = 1; k <= 240; ++k) sim.advance_to(k * frame_s, {});
   CHECK(sim.stats().root_returns == 1);
   CHECK(sim.stats().frames_repeated == 1);
@@ -318,20 +324,8 @@ TEST_CASE("an event far from the ground, inside one long interval, is still foun
 TEST_CASE("a force model's root lands a step on its event and failures become errors") {
   // An event at 900 m height (as a wheel touching would be): one root return on the way
   // down, and the fall itself is unchanged.
-  class Marker : public ForceModel {
-   public:
-    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
-                    std::span<double>) const override {
-      return {};
-    }
-    std::size_t root_count() const override { return 1; }
-    void roots(const FlightCondition& c, std::span<const double>,
-               std::span<double> g) const override {
-      g[0] = c.altitude_m - 900.0;
-    }
-  };
   AircraftParams p = body(EarthModel::flat, asymmetric);
-  Simulation sim(p, std::make_shared<Marker>(), at_height(1000.0), no_ground());
+  Simulation sim(p, std::make_shared<MarkerAt900m>(), at_height(1000.0), no_ground());
   sim.advance_to(20.0, {});
   CHECK(sim.stats().root_returns == 1);
   CHECK(sim.state().position.alt_m == doctest::Approx(1000.0 - 0.5 * 9.80665 * 400.0));
