@@ -5,6 +5,17 @@
 // A mode with eigenvalue lambda = sigma + i omega has natural frequency wn = |lambda|,
 // damping ratio zeta = -sigma / wn, period 2 pi / omega (oscillatory modes), time constant
 // 1 / |sigma| (real modes, stable), and time to double ln 2 / sigma when sigma > 0.
+//
+// Reduction to the rigid body's slow subspace (singular perturbation, Kokotovic, Khalil &
+// O'Reilly ch. 2; the exact form of the quasi-steady approximation): for
+//   x' = A11 x + A12 z + B1 u,   z' = A21 x + A22 z + B2 u
+// (x the rigid-body states, z a force model's fast states such as actuator lags or an
+// alpha-dot filter), z = H x is an invariant subspace when
+//   H (A11 + A12 H) = A21 + A22 H,
+// solved by Newton's method from H0 = -A22^-1 A21. Then A_red = A11 + A12 H carries exactly
+// the slow eigenvalues of the full system and F = A22 - H A12 the eliminated ones
+// (the block triangular form of [I 0; -H I] A [I 0; H I]). For constant inputs
+// z = H x + K u with K = F^-1 (H B1 - B2), so B_red = B1 + A12 K.
 #pragma once
 
 #include <Eigen/Core>
@@ -39,6 +50,21 @@ std::vector<Mode> longitudinal_modes(const Eigen::Matrix4d& a_long);
 // the oscillatory pair is the Dutch roll, the faster real root the roll subsidence, the
 // slower the spiral. Without a complex pair the roots are named "lateral (real)".
 std::vector<Mode> lateral_modes(const Eigen::Matrix4d& a_lat);
+
+struct ReducedModel {
+  Eigen::MatrixXd a, b;                // A_red, B_red
+  std::vector<Mode> eliminated_modes;  // eigenvalues of F, named "force model"
+  // Smallest |lambda| among the eliminated eigenvalues (infinity when none): when it is not
+  // well above the rigid-body modes the split between "rigid body" and "force model" is a
+  // choice, not a separation of time scales.
+  double slowest_eliminated_radps = 0.0;
+  bool converged = true;  // false: H was not found and the model states are held instead
+};
+
+// Reduces the system (a, b) whose first n_slow states are kept. Model states that nothing
+// kept depends on (an odometer) are dropped first: they cannot change the kept dynamics.
+ReducedModel reduce_to_slow_subspace(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                     Eigen::Index n_slow);
 
 // Central-difference Jacobian of f at x: column j is (f(x + h_j e_j) - f(x - h_j e_j)) / 2 h_j.
 Eigen::MatrixXd central_difference_jacobian(

@@ -460,12 +460,13 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
 LinearModel linearise(const Aircraft& aircraft, const TrimTarget& target, const TrimResult& t) {
   const Environment env = trim_environment(target);
   const RigidBodyState& s0 = t.state;
-  const Eigen::Matrix3d r_nb0 = rotation_from_euler(t.initial.attitude);
   const Eigen::Matrix3d r_en = aircraft.params.earth.model == EarthModel::flat
                                    ? Eigen::Matrix3d::Identity()
                                    : ned_to_ecef(target.lat_rad, target.lon_rad);
-  (void)r_nb0;
-  // x = [u v w p q r phi theta psi north east down], u = [elevator aileron rudder throttle].
+  const auto m = static_cast<Eigen::Index>(t.model_x.size());
+  // x = [u v w p q r phi theta psi north east down], then the force model's own states z,
+  // then u = [elevator aileron rudder throttle]: the same evaluate_motion the integrator
+  // calls, with the model's states free.
   const auto f = [&](const Eigen::VectorXd& xu) {
     const Eigen::Vector3d v_b = xu.segment<3>(0);
     const Eigen::Vector3d omega_be = xu.segment<3>(3);
@@ -478,39 +479,55 @@ LinearModel linearise(const Aircraft& aircraft, const TrimTarget& target, const 
     ic.omega_b_radps = omega_be;
     RigidBodyState s = rigid_body_state_from(aircraft.params, ic);
     s.position_m = s0.position_m + r_en * dp_ned;
+    std::vector<double> model_x(t.model_x.size());
+    for (Eigen::Index k = 0; k < m; ++k) model_x[static_cast<std::size_t>(k)] = xu[12 + k];
     ControlInputs u = t.controls;
-    u.elevator += xu[12];
-    u.aileron += xu[13];
-    u.rudder += xu[14];
-    u.throttle += xu[15];
+    u.elevator += xu[12 + m];
+    u.aileron += xu[13 + m];
+    u.rudder += xu[14 + m];
+    u.throttle += xu[15 + m];
     std::vector<double> model_xdot(t.model_x.size(), 0.0);
-    const MotionEvaluation m = evaluate_motion(aircraft.params, aircraft.forces.get(), env, 0.0, s,
-                                               t.model_x, u, model_xdot);
+    const MotionEvaluation e = evaluate_motion(aircraft.params, aircraft.forces.get(), env, 0.0, s,
+                                               model_x, u, model_xdot);
     const double sp = std::sin(euler.roll_rad), cp = std::cos(euler.roll_rad);
     const double tt = std::tan(euler.pitch_rad), ct = std::cos(euler.pitch_rad);
     const double p = omega_be.x(), q = omega_be.y(), r = omega_be.z();
-    Eigen::VectorXd dx(12);
-    dx.segment<3>(0) = m.rates.v_b_dot_mps2;
-    dx.segment<3>(3) = m.rates.omega_dot_b_radps2;
+    Eigen::VectorXd dx(12 + m);
+    dx.segment<3>(0) = e.rates.v_b_dot_mps2;
+    dx.segment<3>(3) = e.rates.omega_dot_b_radps2;
     dx[6] = p + tt * (q * sp + r * cp);  // Stevens & Lewis eq. 1.4-4
     dx[7] = q * cp - r * sp;
     dx[8] = (q * sp + r * cp) / ct;
-    dx.segment<3>(9) = m.condition.v_ned_mps;
+    dx.segment<3>(9) = e.condition.v_ned_mps;
+    for (Eigen::Index k = 0; k < m; ++k) dx[12 + k] = model_xdot[static_cast<std::size_t>(k)];
     return dx;
   };
-  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(16), steps(16);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(16 + m), steps(16 + m);
   x0.segment<3>(0) = t.initial.velocity_mps;
   x0.segment<3>(3) = t.initial.omega_b_radps;
   x0[6] = t.initial.attitude.roll_rad;
   x0[7] = t.initial.attitude.pitch_rad;
   x0[8] = t.initial.attitude.yaw_rad;
   const double v = std::max(target.airspeed_mps, 1.0);
-  steps << 1e-4 * v, 1e-4 * v, 1e-4 * v, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 0.1, 0.1, 0.1, 1e-4,
-      1e-4, 1e-4, 1e-4;
+  steps.head<12>() << 1e-4 * v, 1e-4 * v, 1e-4 * v, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 0.1, 0.1,
+      0.1;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    x0[12 + k] = t.model_x[static_cast<std::size_t>(k)];
+    // Model states are angles (rad), power (%) or speeds (rad/s): a step relative to the
+    // value, and 1e-5 of a radian where the value is near zero.
+    steps[12 + k] = 1e-5 * std::max(1.0, std::abs(x0[12 + k]));
+  }
+  steps.tail<4>().setConstant(1e-4);
   const Eigen::MatrixXd j = central_difference_jacobian(f, x0, steps);
   LinearModel lm;
-  lm.a = j.leftCols(12);
-  lm.b = j.rightCols(4);
+  lm.a_full = j.leftCols(12 + m);
+  lm.b_full = j.rightCols(4);
+  const ReducedModel reduced = reduce_to_slow_subspace(lm.a_full, lm.b_full, 12);
+  lm.a = reduced.a;
+  lm.b = reduced.b;
+  lm.force_model_modes = reduced.eliminated_modes;
+  lm.slowest_eliminated_radps = reduced.slowest_eliminated_radps;
+  lm.reduction_converged = reduced.converged;
   const int lon[4] = {0, 2, 4, 7}, lat[4] = {1, 3, 5, 6};
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) {

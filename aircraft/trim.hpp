@@ -69,12 +69,24 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
 
 // Linear model about a trim: states [u, v, w, p, q, r, phi, theta, psi, north, east, down]
 // (body velocity w.r.t. Earth, body rates, Euler angles, NED position), inputs
-// [elevator, aileron, rudder, throttle] (fractions as in ControlInputs). The force model's
-// own states are held at their trim values (quasi-steady engine and actuators).
+// [elevator, aileron, rudder, throttle] (fractions as in ControlInputs).
+// The full linearisation (a_full, b_full: these 12 states, then the force model's own
+// states in its order) is reduced to the 12 rigid-body states on its slow invariant
+// subspace (reduce_to_slow_subspace, modes.hpp), so a's eigenvalues are exactly the full
+// system's rigid-body ones: an alpha-dot filter or an actuator lag is followed, not frozen.
+// The force model's states need not all be fast: a propeller's rpm may be about as fast as
+// the short period. The reduction keeps the subspace that grows out of the quasi-steady one
+// (H0 = -A22^-1 A21) either way, and reports what it eliminated (force_model_modes,
+// slowest_eliminated_radps) so a reader can see whether the split is a separation of time
+// scales; a_full holds them all.
 struct LinearModel {
   Eigen::MatrixXd a, b;
-  Eigen::Matrix4d a_long;  // [u, w, q, theta]
-  Eigen::Matrix4d a_lat;   // [v, p, r, phi]
+  Eigen::MatrixXd a_full, b_full;
+  std::vector<Mode> force_model_modes;
+  double slowest_eliminated_radps = 0.0;
+  bool reduction_converged = true;  // false: the model's states are held at trim instead
+  Eigen::Matrix4d a_long;           // [u, w, q, theta]
+  Eigen::Matrix4d a_lat;            // [v, p, r, phi]
   std::vector<Mode> modes;
 };
 LinearModel linearise(const Aircraft& aircraft, const TrimTarget& target, const TrimResult& trim);

@@ -193,6 +193,13 @@ nlohmann::json to_json(const Point& p) {
                        {"time_to_double_s", m.time_to_double_s}});
     }
     j["modes"] = modes;
+    // What the reduction to the rigid body eliminated (actuators, filters, engine).
+    nlohmann::json eliminated = nlohmann::json::array();
+    for (const aircraft::Mode& m : p.linear->force_model_modes) {
+      eliminated.push_back({{"real", m.real}, {"imag", m.imag}, {"wn_rad_s", m.wn_rad_s}});
+    }
+    j["force_model_modes"] = eliminated;
+    j["reduction_converged"] = p.linear->reduction_converged;
   }
   return j;
 }
@@ -224,6 +231,13 @@ void print_table(const Point& p, const std::string& aircraft_name) {
       fmt::print("  {:<22} {:>10.4f} {:>10.4f} {:>9.4f} {:>8.4f} {:>9.3f} {:>10.3f}{}\n", m.name,
                  m.real, m.imag, m.wn_rad_s, m.zeta, m.period_s, t,
                  m.real > 0.0 ? " (doubles)" : "");
+    }
+    for (const aircraft::Mode& m : p.linear->force_model_modes) {
+      fmt::print("  {:<22} {:>10.4f} {:>10.4f} {:>9.4f}   (eliminated)\n", m.name, m.real, m.imag,
+                 m.wn_rad_s);
+    }
+    if (!p.linear->reduction_converged) {
+      fmt::print("  the force model's states are held at trim: no slow subspace was found\n");
     }
   }
 }

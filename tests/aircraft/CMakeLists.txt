@@ -6,5 +6,5 @@ aw_add_test_suite(aircraft
     test_equations_of_motion.cpp
     test_tables.cpp test_aerodynamics.cpp test_airframe.cpp test_propulsion.cpp
     test_controls.cpp test_landing_gear.cpp test_flight.cpp
-    test_modes.cpp test_newton_solver.cpp test_trim.cpp
+    test_modes.cpp test_modes_reduction.cpp test_newton_solver.cpp test_trim.cpp
   DEPS aeroworks::aircraft)
