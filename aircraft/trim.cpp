@@ -242,21 +242,24 @@ void fill_report(const Aircraft& aircraft, const Environment& env, const TrimTar
   (void)t;
 }
 
+// Wind-axis lift (Stevens & Lewis 2.3) of the airframe at a candidate.
+double lift_n(const Aircraft& aircraft, const Airframe& airframe, const Environment& env,
+              const TrimTarget& t, const Candidate& c) {
+  const Evaluated e = evaluate(aircraft, env, t, c);
+  std::vector<double> xdot(e.model_x.size(), 0.0);
+  const AirframeOutputs out = airframe.outputs(e.motion.condition, c.controls, e.model_x, xdot);
+  const Eigen::Vector3d z_w(-std::sin(c.alpha), 0.0, std::cos(c.alpha));
+  return -out.aero.force_b_n.dot(z_w);
+}
+
 // Lift slope at the final iterate: zero or negative means the wing is past its maximum lift.
 bool past_maximum_lift(const Aircraft& aircraft, const Environment& env, const TrimTarget& t,
                        Candidate c) {
   const auto* airframe = dynamic_cast<const Airframe*>(aircraft.forces.get());
   if (airframe == nullptr) return false;
-  const auto lift_at = [&](double alpha) {
-    c.alpha = alpha;
-    const Evaluated e = evaluate(aircraft, env, t, c);
-    std::vector<double> xdot(e.model_x.size(), 0.0);
-    const AirframeOutputs out = airframe->outputs(e.motion.condition, c.controls, e.model_x, xdot);
-    const Eigen::Vector3d z_w(-std::sin(alpha), 0.0, std::cos(alpha));
-    return -out.aero.force_b_n.dot(z_w);
-  };
-  const double h = 0.5 * units::deg;
-  return lift_at(c.alpha + h) <= lift_at(c.alpha);
+  const double lift = lift_n(aircraft, *airframe, env, t, c);
+  c.alpha += 0.5 * units::deg;
+  return lift_n(aircraft, *airframe, env, t, c) <= lift;
 }
 
 std::string quantity_text(double v, const char* unit) {
@@ -364,11 +367,38 @@ Candidate first_guess(const Aircraft& aircraft, const Environment& env, const Tr
     if (qs > 0.0) cl_needed = aircraft.params.mass.mass_kg * g / qs;
   }
   c.alpha = std::clamp(cl_needed / 5.0, -0.1, 0.5);  // CL_alpha ~ 5 per radian
-  c.theta = c.alpha + t.gamma_rad;
   if (t.kind == TrimKind::turn) {
     const double g = 9.80665;
     c.phi = std::atan(t.turn_rate_radps * t.airspeed_mps / g);
   }
+  // The nominal slope ignores the camber and the flaps: a cambered wing with 30 deg of flap
+  // at 1.2 V_S needs perhaps 6 deg where CL/5 says 15, past the stall, and Newton started
+  // there climbs the back of the lift curve. So the lift curve itself is walked up, the
+  // elevator at neutral, to the first angle whose lift carries the load factor the flight
+  // needs (1/cos(phi) in a turn). If none up to 26 deg does (the F-16 slow, where thrust
+  // carries part of the weight), the nominal guess stands.
+  if (const auto* a = dynamic_cast<const Airframe*>(aircraft.forces.get()); a && cl_needed > 0.0) {
+    const double needed = aircraft.params.mass.mass_kg * 9.80665 * std::cos(t.gamma_rad) /
+                          std::max(std::cos(c.phi), 0.1);
+    Candidate probe = c;
+    double prev_alpha = 0.0, prev_lift = 0.0;
+    for (int k = 0; k <= 30; ++k) {
+      probe.alpha = (-4.0 + k) * units::deg;
+      probe.theta = probe.alpha + t.gamma_rad;
+      const double lift = lift_n(aircraft, *a, env, t, probe);
+      if (!std::isfinite(lift)) continue;
+      if (lift >= needed) {
+        // Linear between the last two angles: within a fraction of a degree of the root.
+        c.alpha = k == 0 ? probe.alpha
+                         : prev_alpha + (probe.alpha - prev_alpha) * (needed - prev_lift) /
+                                            (lift - prev_lift);
+        break;
+      }
+      prev_alpha = probe.alpha;
+      prev_lift = lift;
+    }
+  }
+  c.theta = c.alpha + t.gamma_rad;
   return c;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "aircraft/airframe.hpp"
+#include "aircraft/atmosphere.hpp"
 #include "aircraft/trim.hpp"
 #include "common/units.hpp"
 
@@ -196,4 +197,56 @@ TEST_CASE("a flight trim with the wheels in the runway fails and says so") {
   CHECK_FALSE(r.converged);
   CHECK_MESSAGE(r.message.find("the gear touches the ground") != std::string::npos, r.message);
   CHECK_FALSE(r.residual_norm < 1.0);  // no small residual for a point never evaluated
+}
+
+namespace {
+
+// The airframe's maximum lift coefficient at a flap setting, from its own lift curve
+// (alpha swept at neutral elevator, no rates), and the 1 g stall speed it gives.
+double stall_speed_mps(const Aircraft& aircraft, double flaps_deg, double altitude_m) {
+  const auto* airframe = dynamic_cast<const Airframe*>(aircraft.forces.get());
+  REQUIRE(airframe != nullptr);
+  const double s = airframe->params().aero.reference.wing_area_m2;
+  FlightCondition fc;
+  fc.air = air_state(aircraft.params.atmosphere, altitude_m);
+  const double v = 30.0, qs = 0.5 * fc.air.density_kgpm3 * v * v * s;
+  ControlInputs u;
+  u.flaps_deg = flaps_deg;
+  double cl_max = 0.0;
+  for (double a_deg = 0.0; a_deg <= 25.0; a_deg += 0.05) {
+    const double a = a_deg * units::deg;
+    fc.v_air_b_mps = v * Eigen::Vector3d(std::cos(a), 0.0, std::sin(a));
+    std::vector<double> x(airframe->state_size()), xdot(x.size());
+    airframe->initial_state_at(fc, u, x);
+    const AirframeOutputs out = airframe->outputs(fc, u, x, xdot);
+    const double lift = -out.aero.force_b_n.dot(Eigen::Vector3d(-std::sin(a), 0.0, std::cos(a)));
+    cl_max = std::max(cl_max, lift / qs);
+  }
+  const double weight = aircraft.params.mass.mass_kg * 9.80665;
+  return std::sqrt(2.0 * weight / (fc.air.density_kgpm3 * s * cl_max));
+}
+
+}  // namespace
+
+TEST_CASE("the SportStar with flaps trims at 1.2 times its flap stall speed") {
+  // A first guess from CL / 5 ignores camber and flaps and starts past the stall there.
+  const Aircraft sportstar = load_aircraft(AW_SOURCE_DIR "/data/aircraft/sportstar.yaml");
+  const double weight = sportstar.params.mass.mass_kg * 9.80665;
+  double previous_vs = 1e9;
+  for (double flaps : {0.0, 15.0, 30.0}) {
+    CAPTURE(flaps);
+    const double vs = stall_speed_mps(sportstar, flaps, 500.0);
+    CHECK(vs < previous_vs);  // more flap, lower stall speed
+    previous_vs = vs;
+    TrimTarget target;
+    target.airspeed_mps = 1.2 * vs;
+    target.altitude_m = 500.0;
+    target.flaps_deg = flaps;
+    const TrimResult r = trim(sportstar, target);
+    REQUIRE_MESSAGE(r.converged, r.message);
+    // Level flight: lift and the thrust's share normal to the path carry the weight
+    // (thrust along the body x axis, alpha from it to the path).
+    CHECK((r.lift_n + r.thrust_n * std::sin(r.alpha_rad)) == doctest::Approx(weight).epsilon(0.01));
+    CHECK(std::abs(r.cm_cg) < 1e-6);
+  }
 }
