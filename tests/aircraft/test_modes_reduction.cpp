@@ -189,6 +189,8 @@ TEST_CASE("the SportStar's short period follows the textbook approximation with 
   REQUIRE(m_alpha_dot < 0.0);  // Cm_alpha_dot = -3.6 damps
   const double wn = std::sqrt(z_alpha * m_q / v - m_alpha);
   const double zeta = -(z_alpha / v + m_q + m_alpha_dot) / (2.0 * wn);
+  MESSAGE("SportStar short period ", sp.wn_rad_s, " rad/s, zeta ", sp.zeta,
+          "; approximation with M_alpha_dot ", wn, " rad/s, zeta ", zeta);
   CAPTURE(wn);
   CAPTURE(zeta);
   // The two-state approximation neglects the speed and flight-path changes: a few % in wn
