@@ -248,5 +248,17 @@ TEST_CASE("the SportStar with flaps trims at 1.2 times its flap stall speed") {
     // (thrust along the body x axis, alpha from it to the path).
     CHECK((r.lift_n + r.thrust_n * std::sin(r.alpha_rad)) == doctest::Approx(weight).epsilon(0.01));
     CHECK(std::abs(r.cm_cg) < 1e-6);
+    // Banked 20 deg at 1.3 V_S (the stall speed rises by sqrt(1/cos(phi)), 3 %): the
+    // coordinated turn's rate is g tan(phi) / V and the lift carries W / cos(phi).
+    const double phi = 20.0 * units::deg;
+    TrimTarget turn = target;
+    turn.kind = TrimKind::turn;
+    turn.airspeed_mps = 1.3 * vs;
+    turn.turn_rate_radps = 9.80665 * std::tan(phi) / turn.airspeed_mps;
+    const TrimResult banked = trim(sportstar, turn);
+    REQUIRE_MESSAGE(banked.converged, banked.message);
+    CHECK(banked.phi_rad == doctest::Approx(phi).epsilon(0.01));
+    CHECK((banked.lift_n + banked.thrust_n * std::sin(banked.alpha_rad)) ==
+          doctest::Approx(weight / std::cos(phi)).epsilon(0.015));
   }
 }
