@@ -33,4 +33,12 @@ RealtimeScheduling enable_realtime(int priority) {
   return r;
 }
 
+void leave_realtime(const RealtimeScheduling& r) {
+  if (r.fifo) {
+    const sched_param normal{};
+    sched_setscheduler(0, SCHED_OTHER, &normal);
+  }
+  if (r.locked) munlockall();
+}
+
 }  // namespace aw::apps

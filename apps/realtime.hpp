@@ -19,4 +19,8 @@ struct RealtimeScheduling {
 // Priority 1..99 (sched_get_priority_min/max of SCHED_FIFO); out of range is clamped.
 RealtimeScheduling enable_realtime(int priority);
 
+// Back to SCHED_OTHER with memory unlocked, for the work after the frame loop (the summary,
+// gnuplot as a child process), which must not hold a real-time priority.
+void leave_realtime(const RealtimeScheduling& r);
+
 }  // namespace aw::apps

@@ -454,6 +454,7 @@ int run(const RunOptions& o) {
   }
   log.flush();
   const double wall_s = monotonic_s() - wall_start;
+  leave_realtime(scheduling);
   if (!o.quiet && terminal) fmt::print("\n");
 
   // summary.json: what a reviewer of the run wants on one page.

@@ -248,6 +248,7 @@ namespace {
 int scheduling_policy(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
   std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (stat.rfind(')') == std::string::npos) return -1;          // gone
   std::istringstream fields(stat.substr(stat.rfind(')') + 2));  // field 3 onwards
   std::string f;
   for (int i = 3; i <= 41 && fields >> f; ++i) {
@@ -280,6 +281,14 @@ TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or 
   std::this_thread::sleep_for(std::chrono::milliseconds(2000));  // in the frame loop
   const int policy = scheduling_policy(pid);
   const long locked = locked_kb(pid);
+  // Parking and plotting come after the loop, at normal priority again.
+  int after = policy;
+  for (int i = 0; i < 100 && after == policy && policy == 1; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const int now = scheduling_policy(pid);
+    if (now == -1) break;  // exited
+    after = now;
+  }
   int status = 0;
   REQUIRE(waitpid(pid, &status, 0) == pid);
   REQUIRE(WIFEXITED(status));
@@ -290,6 +299,7 @@ TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or 
   CHECK((locked > 0) == sched["memory_locked"].get<bool>());
   if (policy == 1) CHECK(sched["priority"] == 20);
   if (policy != 1 || locked <= 0) CHECK_FALSE(sched["problem"].get<std::string>().empty());
+  if (policy == 1 && after != -1) CHECK(after == 0);  // SCHED_OTHER before it exits
   // With CAP_SYS_NICE (root, usually) SCHED_FIFO must take effect.
   if (has_capability(23)) CHECK(policy == 1);
 }
