@@ -309,6 +309,7 @@ int run(const RunOptions& o) {
   nlohmann::json input_events = nlohmann::json::array();
   std::uint64_t inputs_lost = 0, inputs_restored = 0;
   std::vector<double> publish_s;
+  if (publisher) publish_s.reserve(compute_s.capacity());  // as compute_s: no growth per frame
   RunningSpread jitter;
   FrameTiming timing;
   timing.rate_hz = sc.rate_hz;
