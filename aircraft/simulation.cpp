@@ -36,6 +36,14 @@ constexpr double no_stop_s = 1e9;
 // bench_aircraft_core: 7 % more steps, 10 % less time than the default 12).
 constexpr int adams_max_order = 6;
 
+// BDF: steps between difference-quotient Jacobians (CVODE's default is 51). A Jacobian
+// costs one right-hand side per state; a stale one only slows Newton's convergence, and
+// a convergence failure brings a fresh one. With a linear hold every frame ends on a
+// step, so at 40 Hz the default evaluated one every 1.3 s, 2 % of the frames, each three
+// times the cost of a whole frame (bench_simulator, cruise: p99 31 us with 51, 8 us with
+// 1000).
+constexpr long bdf_jacobian_steps = 1000;
+
 bool all_finite(std::span<const double> x) {
   for (const double v : x) {
     if (!std::isfinite(v)) return false;
@@ -53,8 +61,18 @@ struct Simulation::Callbacks {
     auto* sim = static_cast<Simulation*>(user);
     try {
       const std::span<double> out = span_of(ydot);
-      state_derivative(sim->params_, sim->forces_.get(), sim->env_, t, span_of(y), sim->controls_,
-                       out);
+      if (sim->holding_linearly_ && t < sim->hold_end_s_) {
+        const double w = sim->hold_weight(t);
+        Environment env = sim->env_;
+        env.gust_b_mps = sim->gust_from_b_mps_ + w * (env.gust_b_mps - sim->gust_from_b_mps_);
+        env.gust_rate_b_radps = sim->gust_rate_from_b_radps_ +
+                                w * (env.gust_rate_b_radps - sim->gust_rate_from_b_radps_);
+        state_derivative(sim->params_, sim->forces_.get(), env, t, span_of(y), sim->controls_at(t),
+                         out);
+      } else {
+        state_derivative(sim->params_, sim->forces_.get(), sim->env_, t, span_of(y), sim->controls_,
+                         out);
+      }
       return all_finite(out) ? 0 : 1;
     } catch (const std::exception& e) {
       sim->model_error_ = e.what();
@@ -127,6 +145,7 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
     linear_solver_ = SunLinearSolver(
         check_ptr(SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()), "SUNLinSol_Dense"));
     check(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+    check(CVodeSetJacEvalFrequency(mem, bdf_jacobian_steps), "CVodeSetJacEvalFrequency");
   }
   n_roots_ = 1 + static_cast<int>(forces_ != nullptr ? forces_->root_count() : 0);
   roots_found_.assign(static_cast<std::size_t>(n_roots_), 0);
@@ -289,12 +308,45 @@ bool Simulation::integrate_to(double t_s) {
   return true;
 }
 
-void Simulation::advance_to(double t_s, const ControlInputs& controls) {
+double Simulation::hold_weight(double t_s) const {
+  if (!holding_linearly_ || t_s >= hold_end_s_) return 1.0;
+  return std::max(0.0, (t_s - hold_start_s_) / (hold_end_s_ - hold_start_s_));
+}
+
+ControlInputs Simulation::controls_at(double t_s) const {
+  const double w = hold_weight(t_s);
+  if (w == 1.0) return controls_;
+  const auto lerp = [w](double a, double b) { return a + w * (b - a); };
+  const ControlInputs& a = controls_from_;
+  const ControlInputs& b = controls_;
+  ControlInputs u;
+  u.elevator = lerp(a.elevator, b.elevator);
+  u.aileron = lerp(a.aileron, b.aileron);
+  u.rudder = lerp(a.rudder, b.rudder);
+  u.throttle = lerp(a.throttle, b.throttle);
+  u.flaps_deg = lerp(a.flaps_deg, b.flaps_deg);
+  u.brake_left = lerp(a.brake_left, b.brake_left);
+  u.brake_right = lerp(a.brake_right, b.brake_right);
+  u.pitch_trim = lerp(a.pitch_trim, b.pitch_trim);
+  return u;
+}
+
+void Simulation::advance_to(double t_s, const ControlInputs& controls, ControlHold hold) {
   if (impacted_ || !(t_s > t_)) return;
-  bool inputs_change = !same_controls(controls, controls_);
+  // Under a linear hold the inputs are continuous, but their slope changes whenever the
+  // controls do and when the last interval's ramp ends.
+  const bool changed = !same_controls(controls, controls_);
+  bool inputs_change = changed || (holding_linearly_ && !same_controls(controls_from_, controls_));
+  holding_linearly_ = hold == ControlHold::linear;
+  hold_start_s_ = t_;
+  hold_end_s_ = t_s;
+  controls_from_ = controls_;
+  gust_from_b_mps_ = env_.gust_b_mps;
+  gust_rate_from_b_radps_ = env_.gust_rate_b_radps;
   controls_ = controls;
   if (settings_.turbulence.intensity != TurbulenceIntensity::none) {
-    // Turbulence is sampled once per frame at the frame's start and held over it.
+    // Turbulence is sampled once per frame, at the frame's start: held over the frame, or
+    // reached at its end under a linear hold.
     const FlightCondition c = flight_condition(params_, env_, t_, body_, false);
     const double span_m = forces_ != nullptr ? forces_->span_m() : 0.0;
     env_.gust_b_mps = turbulence_.step(t_s - t_, c.v_air_b_mps.norm(), c.height_agl_m, span_m);
@@ -302,9 +354,10 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls) {
     inputs_change = true;
     roots_at_end_valid_ = false;  // a root may depend on the air the gust changed
   }
-  // Adams needs a restart at every change; BDF only when its last step ran past the
-  // frame's start (see the header).
-  if (inputs_change && (adams_ || solver_is_past(t_))) restart();
+  // Under a step hold Adams needs a restart at every change, BDF only when its last step
+  // ran past the frame's start (see the header). Under a linear hold the inputs are
+  // continuous and every frame ends on a step: neither needs one.
+  if (inputs_change && ((adams_ && !holding_linearly_) || solver_is_past(t_))) restart();
 
   const double t_start = t_;
   const std::span<double> y = span_of(y_.get());
@@ -320,7 +373,9 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls) {
   watch_roots(roots_at_start_[0] < event_guard_m(body_.v_b_mps.norm(), t_s - t_));
   // BDF: inputs that changed now will likely change at the next frame too (a ramp,
   // turbulence); ending this frame on a step lets the next one start without a restart.
-  const bool stop_at_end = !adams_ && inputs_change;
+  // Under a linear hold every frame ends on a step, for both methods: no step straddles the
+  // kink at the frame's end, and BDF never needs a restart for a change.
+  const bool stop_at_end = holding_linearly_ || (!adams_ && inputs_change);
   check(CVodeSetStopTime(cvode_.get(), stop_at_end ? t_s : t_s + no_stop_s), "CVodeSetStopTime");
 
   if (!integrate_to(t_s)) return;

@@ -30,6 +30,18 @@
 //    3.8e-8.
 // A root of a force model's event function (e.g. a wheel touching) restarts it too.
 //
+// Under ControlHold::linear (what the simulator uses) the inputs instead move linearly
+// over each frame from the last frame's values to the new ones, so they are continuous and
+// only their slope changes between frames. A scenario's ramp, sampled once a frame, is then
+// the ramp itself instead of a staircase; a step becomes a one-frame ramp, and a sampled
+// joystick or turbulence signal a polyline. Every frame ends on a step, so no step
+// straddles a kink, and neither method restarts: BDF's error test sees the kinks, and so
+// does Adams', since the derivatives no longer jump (the ramp test of test_simulation, at
+// 1e-9: relative velocity errors of 1.4e-10 for Adams, 8e-10 for BDF). The price is latency: a new
+// input takes effect over the frame instead of at its start, half a frame later on average (12.5 ms
+// at 40 Hz). Measured on the SportStar's take-off at 40 Hz (bench_simulator): 3064 steps and 346
+// error-test failures under the step hold, 2333 and 21 under the linear one.
+//
 // Events: ground impact (CG height above ground crossing zero downwards) stops the
 // flight; a force model's roots land a step on their events. CVODE checks root functions
 // at every step, which costs an interpolation and a call per step, so they are watched only
@@ -91,6 +103,13 @@ struct IntegratorStats {
 // speed within one frame could cross the band unwatched.
 double event_guard_m(double speed_mps, double dt_s);
 
+// How the controls given to advance_to, and the turbulence sampled for the interval, move
+// over it.
+enum class ControlHold {
+  step,    // held from the interval's start: a step at each change
+  linear,  // from the last interval's values at its start to these at its end
+};
+
 class Simulation {
  public:
   Simulation(AircraftParams params, std::shared_ptr<const ForceModel> forces,
@@ -105,7 +124,10 @@ class Simulation {
   // Integrates to t_s (>= time_s()) with the controls held constant. Returns early,
   // with the state at the impact, if the CG hits the ground. Throws SundialsError if the
   // integrator fails (the message names the call and, for a model failure, the reason).
-  void advance_to(double t_s, const ControlInputs& controls);
+  void advance_to(double t_s, const ControlInputs& controls, ControlHold hold = ControlHold::step);
+  // The controls the right-hand side sees at t_s within the last interval: under a linear
+  // hold, between those of the interval before at its start and the last ones at its end.
+  ControlInputs controls_at(double t_s) const;
 
   AircraftState state() const;
   double time_s() const { return t_; }
@@ -133,6 +155,8 @@ class Simulation {
  private:
   void restart();
   void copy_out_of_solver();
+  // The linear hold's weight of the interval's end inputs at t_s (1 under a step hold).
+  double hold_weight(double t_s) const;
   // Watches (or stops watching) the root functions; watching restarts the integrator.
   void watch_roots(bool on);
   // The root functions at (t_s, x): the CG's height above the ground, then the force
@@ -148,6 +172,13 @@ class Simulation {
   EnvironmentSettings settings_;
   DrydenTurbulence turbulence_;
   ControlInputs controls_;
+  // A linear hold over [hold_start_s_, hold_end_s_]: the inputs at its start.
+  bool holding_linearly_ = false;
+  double hold_start_s_ = 0.0;
+  double hold_end_s_ = 0.0;
+  ControlInputs controls_from_;
+  Eigen::Vector3d gust_from_b_mps_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gust_rate_from_b_radps_ = Eigen::Vector3d::Zero();
   std::size_t n_model_ = 0;
   double t_ = 0.0;
   RigidBodyState body_;

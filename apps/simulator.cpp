@@ -189,7 +189,7 @@ const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
   // 2. aircraft
   if (!paused_ && !frozen_ && !external) {
     try {
-      sim_->advance_to(sim_->time_s() + dt_, controls);
+      sim_->advance_to(sim_->time_s() + dt_, controls, ac::ControlHold::linear);
       out_.aircraft = sim_->state();
       if (sim_->ground_impact()) freeze("ground impact");
       if (!out_.aircraft.f_head_b_mps2.allFinite() || !out_.aircraft.omega_b_radps.allFinite()) {

@@ -2,8 +2,10 @@
 //
 //   1. inputs     the pilot's controls for this frame (scenario, joystick or DDS: chosen
 //                 by the caller), sampled once at the start of the frame
-//   2. aircraft   integrated over the frame with the controls held (CVODE), unless the
-//                 run is paused or frozen by a fault
+//   2. aircraft   integrated over the frame (CVODE) with the controls moving linearly
+//                 from the last frame's to these, reached at the frame's end
+//                 (ControlHold::linear: a ramp stays a ramp, a step takes one frame),
+//                 unless the run is paused or frozen by a fault
 //   3. cue        specific force and angular rate at the pilot's head, from the aircraft
 //                 or, with an outside simulator, from a MotionInput sample
 //   4. washout    classical washout: the head's pose relative to neutral

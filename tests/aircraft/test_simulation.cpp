@@ -290,6 +290,78 @@ TEST_CASE("a control ramp held per frame follows the exact solution") {
   }
 }
 
+TEST_CASE("under a linear hold a ramp sampled per frame is the ramp itself") {
+  // The thrust of the test above, but each frame's throttle is reached at the frame's end,
+  // from the last frame's at its start: the acceleration is linear over each frame, a0 to
+  // a1, so the velocity gains (a0 + a1) dt / 2 and the position v dt + (a0 / 3 + a1 / 6) dt^2.
+  // The ramp sampled per frame is then exactly the ramp, which a step hold only
+  // approximates by a staircase.
+  class Thruster : public ForceModel {
+   public:
+    explicit Thruster(double mass_kg) : mass_kg_(mass_kg) {}
+    Wrench evaluate(const FlightCondition&, const ControlInputs& u, std::span<const double>,
+                    std::span<double>) const override {
+      Wrench w;
+      w.force_b_n.x() = mass_kg_ * 5.0 * u.throttle;
+      return w;
+    }
+
+   private:
+    double mass_kg_;
+  };
+  for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
+    CAPTURE(static_cast<int>(method));
+    AircraftParams p = body(EarthModel::flat, asymmetric, 1e-9);
+    p.integrator.method = method;
+    Simulation sim(p, std::make_shared<Thruster>(p.mass.mass_kg), at_height(1000.0), no_ground());
+    const long restarts_before = sim.stats().reinits;
+    double v = 0.0;
+    double x = 0.0;
+    double throttle_before = 0.0;
+    ControlInputs u;
+    for (int k = 1; k <= 200; ++k) {
+      u.throttle = k <= 40 ? 0.0 : std::min(1.0, (k - 40) / 80.0);
+      const double a0 = 5.0 * throttle_before;
+      const double a1 = 5.0 * u.throttle;
+      x += v * frame_s + (a0 / 3.0 + a1 / 6.0) * frame_s * frame_s;
+      v += 0.5 * (a0 + a1) * frame_s;
+      sim.advance_to(k * frame_s, u, ControlHold::linear);
+      throttle_before = u.throttle;
+      if (k == 60) {
+        // Mid-frame the right-hand side sees the mean of the two frames' throttles.
+        CHECK(sim.controls_at((k - 0.5) * frame_s).throttle ==
+              doctest::Approx((19.5 / 80.0)).epsilon(1e-12));
+        CHECK(sim.controls_at(k * frame_s).throttle == doctest::Approx(20.0 / 80.0));
+      }
+    }
+    const RigidBodyState& s = sim.rigid_body_state();
+    MESSAGE("v err ", s.v_b_mps.x() - v, " x err ", s.position_m.x() - x);
+    // Within the integrator's tolerance (1e-9): the acceleration is no longer constant
+    // over a step, so, unlike the staircase, it is not integrated exactly.
+    CHECK(s.v_b_mps.x() == doctest::Approx(v).epsilon(1e-8));
+    CHECK(s.position_m.x() == doctest::Approx(x).epsilon(1e-8));
+    // The throttle at k dt is u_k: the ramp runs from 40 dt to 120 dt at 2.5 m/s^2 mean,
+    // then full thrust to 200 dt.
+    CHECK(s.v_b_mps.x() ==
+          doctest::Approx(5.0 * 0.5 * 80 * frame_s + 5.0 * 80 * frame_s).epsilon(1e-8));
+    // Continuous inputs, every frame ending on a step: neither method restarts.
+    CHECK(sim.stats().reinits == restarts_before);
+  }
+}
+
+TEST_CASE("a step under a linear hold becomes a one-frame ramp; under a step hold it stays") {
+  Simulation sim(body(EarthModel::flat, asymmetric), nullptr, at_height(1000.0));
+  ControlInputs c;
+  c.elevator = 0.4;
+  sim.advance_to(frame_s, c, ControlHold::linear);
+  CHECK(sim.controls_at(0.0).elevator == 0.0);
+  CHECK(sim.controls_at(0.25 * frame_s).elevator == doctest::Approx(0.1));
+  CHECK(sim.controls_at(frame_s).elevator == doctest::Approx(0.4));
+  c.elevator = -0.2;
+  sim.advance_to(2 * frame_s, c, ControlHold::step);
+  CHECK(sim.controls_at(1.25 * frame_s).elevator == -0.2);
+}
+
 namespace {
 
 // A force model with no force and one root: the height 900 m, as a wheel touching would be.

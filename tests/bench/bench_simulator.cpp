@@ -86,11 +86,19 @@ void BM_Frame_Cruise(benchmark::State& bench) {
 void BM_Frame_Roll(benchmark::State& bench) {
   run_scenario(bench, "data/scenarios/roll.yaml");
 }
+void BM_Frame_Landing(benchmark::State& bench) {
+  run_scenario(bench, "data/scenarios/landing.yaml");
+}
+void BM_Frame_Vibrations(benchmark::State& bench) {
+  run_scenario(bench, "data/scenarios/vibrations.yaml");
+}
 
 }  // namespace
 
 BENCHMARK(BM_Frame_Takeoff)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Frame_Cruise)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Frame_Roll)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Landing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Vibrations)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
