@@ -35,9 +35,13 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
   GearOutput out;
   const double rudder = std::isfinite(u.rudder) ? std::clamp(u.rudder, -1.0, 1.0) : 0.0;
   for (const ContactPoint& c : p.points) {
-    const double h = contact_height_m(p, c, fc, cg_m, rolled_distance_m);
-    if (h >= 0.0) continue;
     const Eigen::Vector3d r_b = c.position_m - cg_m;
+    // contact_height_m in two parts: a point above the runway's highest bump is clear of
+    // it whatever the roughness there, which then need not be evaluated.
+    const double h_flat = fc.height_agl_m - (fc.r_nb * r_b).z();
+    if (h_flat >= p.runway.roughness_amplitude_m) continue;
+    const double h = h_flat - runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
+    if (h >= 0.0) continue;
     const Eigen::Vector3d v_n = fc.v_ned_mps + fc.r_nb * fc.omega_b_radps.cross(r_b);
     const double normal = std::max(0.0, c.spring_npm * (-h) + c.damping_nspm * v_n.z());
     if (normal == 0.0) continue;
