@@ -14,6 +14,24 @@ namespace {
 // forces they scale vanish with qbar anyway.
 constexpr double min_speed_for_rates_mps = 1.0;
 
+// The alpha-dot filter's weight: 0 (frozen) below half the speed at which rates become
+// non-dimensional, 1 (x' = (alpha - x) / tau) from that speed on, a smoothstep between.
+// At a walking pace alpha = atan2(w, u) means nothing and swings through 180 deg whenever
+// u changes sign, as it does for an aircraft rocking on its gear after it stops, and a
+// filter chasing it at 1/tau made CVODE take 30 steps a frame there. alpha-dot is used
+// only from min_speed_for_rates_mps on, where the filter is the plain one.
+double alpha_filter_weight(double airspeed_mps) {
+  const double s = std::clamp(
+      (airspeed_mps - 0.5 * min_speed_for_rates_mps) / (0.5 * min_speed_for_rates_mps), 0.0, 1.0);
+  return s * s * (3.0 - 2.0 * s);
+}
+
+// a - b wrapped into (-pi, pi]: the filter tracks alpha across the +-180 deg seam (a
+// tailwind on the ground) without a jump of 2 pi.
+double angle_difference_rad(double a, double b) {
+  return std::remainder(a - b, 2.0 * std::numbers::pi);
+}
+
 }  // namespace
 
 Airframe::Airframe(AirframeParams params) : p_(std::move(params)) {
@@ -95,8 +113,8 @@ AirframeOutputs Airframe::outputs(const FlightCondition& fc, const ControlInputs
   double alpha_dot = 0.0;
   if (alpha_filter_state_) {
     const std::size_t i = *alpha_filter_state_;
-    alpha_dot = (out.air.alpha_rad - x[i]) / p_.aero.alpha_dot_time_constant_s;
-    xdot[i] = alpha_dot;
+    alpha_dot = angle_difference_rad(out.air.alpha_rad, x[i]) / p_.aero.alpha_dot_time_constant_s;
+    xdot[i] = alpha_filter_weight(v) * alpha_dot;
   }
 
   AeroInputs in;

@@ -166,3 +166,39 @@ TEST_CASE("the SportStar estimate: its polar is CD0 + k CL^2 and it is staticall
   CHECK(dcm / dcl < -0.05);
   CHECK(dcm / dcl > -0.25);
 }
+
+TEST_CASE("the SportStar's alpha-dot filter tracks alpha in flight and freezes at a walking pace") {
+  const auto root =
+      aw::YamlMap::load_file(std::string(AW_SOURCE_DIR) + "/data/aircraft/sportstar.yaml");
+  const Airframe s(read_airframe_params(root, cg_of(root)));
+  const double tau = root.map("aerodynamics").get<double>("alpha_dot_time_constant_s");
+  auto condition = [](double speed_mps, double alpha_deg) {
+    FlightCondition fc;
+    fc.altitude_m = fc.height_agl_m = 1000.0;
+    const double a = alpha_deg * units::deg;
+    fc.v_air_b_mps = speed_mps * Eigen::Vector3d(std::cos(a), 0.0, std::sin(a));
+    return fc;
+  };
+  std::vector<double> x(s.state_size()), xdot(s.state_size());
+  s.initial_state_at(condition(50.0, 5.0), ControlInputs{}, x);
+  // The filter is the state that a change of alpha alone moves: x' = (alpha - x) / tau.
+  s.outputs(condition(50.0, 6.0), ControlInputs{}, x, xdot);
+  std::size_t filter = x.size();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (std::abs(xdot[i] - 1.0 * units::deg / tau) < 1e-9) filter = i;
+  }
+  REQUIRE(filter < x.size());
+  CHECK(x[filter] == doctest::Approx(5.0 * units::deg));
+  // Rolling backwards at 0.3 m/s, alpha = 180 deg: the filter holds still instead of
+  // chasing an angle that flips by 360 deg whenever the aircraft rocks.
+  s.outputs(condition(0.3, 180.0), ControlInputs{}, x, xdot);
+  CHECK(xdot[filter] == 0.0);
+  // At 0.75 m/s, half way up the blend, it moves at half the rate.
+  s.outputs(condition(0.75, 6.0), ControlInputs{}, x, xdot);
+  CHECK(xdot[filter] == doctest::Approx(0.5 * 1.0 * units::deg / tau));
+  // Across the 180 deg seam (a tailwind on the ground at 20 m/s) it takes the short way:
+  // from -179 deg to alpha = 179 deg is -2 deg, not +358 deg.
+  x[filter] = -179.0 * units::deg;
+  s.outputs(condition(20.0, 179.0), ControlInputs{}, x, xdot);
+  CHECK(xdot[filter] == doctest::Approx(-2.0 * units::deg / tau));
+}

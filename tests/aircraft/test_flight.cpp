@@ -3,6 +3,7 @@
 // glide whose ratio is the polar's.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -47,6 +48,10 @@ TEST_CASE("the C172P and the SportStar stand still on their brakes: -g, no creep
     // A flat Earth, so that 'at rest' is inertial rest and the accelerometer reads -g.
     c172.params.earth.model = EarthModel::flat;
     c172.params.earth.gravity_mps2 = units::g0;
+    // The gear's equilibrium, at 1e-6: the SportStar's real-time tolerances (1e-5, 1e-4
+    // absolute) leave it 3e-3 m/s^2 from -g.
+    c172.params.integrator.rtol = std::min(c172.params.integrator.rtol, 1e-6);
+    c172.params.integrator.atol = std::min(c172.params.integrator.atol, 1e-6);
     const auto& af = dynamic_cast<const Airframe&>(*c172.forces);
     ControlInputs u;
     u.brake_left = u.brake_right = 1.0;
