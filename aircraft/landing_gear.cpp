@@ -65,8 +65,9 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
       const double mu_roll = c.rolling_friction + brake * (c.braking_friction - c.rolling_friction);
       const double v_roll = v_n.dot(along);
       const double v_side = v_n.dot(across);
+      const double v_y = std::hypot(p.slip_speed_mps, v_roll * std::tan(p.cornering_slip_rad));
       force_n += -mu_roll * normal * smooth_sign(v_roll / p.slip_speed_mps) * along -
-                 c.side_friction * normal * smooth_sign(v_side / p.slip_speed_mps) * across;
+                 c.side_friction * normal * smooth_sign(v_side / v_y) * across;
     }
     const Eigen::Vector3d force_b = fc.r_nb.transpose() * force_n;
     out.force_b_n += force_b;
@@ -91,6 +92,10 @@ RunwayParams read_runway_params(const YamlMap& runway) {
 GearParams read_gear_params(const YamlMap& gear) {
   GearParams p;
   p.slip_speed_mps = gear.positive("slip_speed_mps");
+  p.cornering_slip_rad = gear.get_or<double>("cornering_slip_deg", 0.0) * units::deg;
+  if (!(p.cornering_slip_rad >= 0.0 && p.cornering_slip_rad <= 30.0 * units::deg)) {
+    gear.fail("cornering_slip_deg", "must lie in [0, 30]");
+  }
   if (const auto runway = gear.optional_map("runway")) p.runway = read_runway_params(*runway);
   const YamlList contacts = gear.list("contacts");
   if (contacts.size() < 3) gear.fail("contacts", "needs at least three contact points");

@@ -4,10 +4,17 @@
 //   penetration d = -(h_agl - r_n,z - roughness),  r_n = R_nb (p - cg), h_agl of the CG
 //   N = max(0, k d + c d_dot)                    (no pull: the tyre never sticks)
 //   F_roll = -mu_x N s(v_roll / v_s),  mu_x = mu_roll + brake (mu_brake - mu_roll)
-//   F_side = -mu_side N s(v_side / v_s),  s(x) = x / sqrt(1 + x^2)
+//   F_side = -mu_side N s(v_side / v_y),  s(x) = x / sqrt(1 + x^2)
+//   v_y = sqrt(v_s^2 + (v_roll tan(a_c))^2)
 // v_roll and v_side are the contact point's ground velocity along and across the wheel's
 // heading (steered by the rudder command on steerable wheels); v_s is the slip speed below
-// which friction fades to zero, keeping the equations smooth for the integrator.
+// which friction fades to zero, keeping the equations smooth for the integrator. A rolling
+// tyre's side force grows with its slip angle atan(v_side / v_roll): a_c is the slip
+// angle of 71 % of the peak (s(1)), so mu_side N / a_c is the cornering stiffness. With
+// a_c = 5.95 deg the slope at zero slip is JSBSim's default cornering curve's (Pacejka's
+// formula with stiffness 0.06 /deg, shape 2.8, curvature 1.03: 0.168 mu N per degree),
+// and within 0.1 of it up to 12 deg. a_c = 0 leaves only v_s: a tyre that slides sideways
+// only once it moves at more than v_s across its heading, whatever its rolling speed.
 // Forces are summed in the runway (NED) frame, rotated to body axes, and their moments
 // taken about the CG (thesis eq. 6.20). Roughness adds a height profile along the rolled
 // distance: A (sin(2 pi s / L) + 0.5 sin(2 pi s / (0.37 L))) / 1.5. SI throughout.
@@ -48,6 +55,7 @@ struct RunwayParams {
 struct GearParams {
   std::vector<ContactPoint> points;
   double slip_speed_mps = 0.05;
+  double cornering_slip_rad = 0.0;  // a_c above; 0: none
   RunwayParams runway;
 };
 
@@ -71,8 +79,8 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
 // in [0, 0.5] m, the wavelength positive.
 RunwayParams read_runway_params(const YamlMap& runway);
 
-// Reads `gear: {slip_speed_mps, [runway: {roughness_amplitude_m, roughness_wavelength_m}],
-// contacts: [...]}`; at least three contact points.
+// Reads `gear: {slip_speed_mps, [cornering_slip_deg], [runway: {roughness_amplitude_m,
+// roughness_wavelength_m}], contacts: [...]}`; at least three contact points.
 GearParams read_gear_params(const YamlMap& gear);
 
 }  // namespace aw::aircraft

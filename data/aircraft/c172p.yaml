@@ -297,6 +297,9 @@ propulsion:
         power_coefficient: [0.066, 0.07, 0.07, 0.066, 0.06, 0.053, 0.0501, 0.0469, 0.0426, 0.036, 0.0282, 0.0191, 0.0155, 0.0191, 0.0282, 0.036, 0.0426, 0.0469, 0.0501, 0.0516, 0.0525, 0.0525, 0.0522, 0.0511, 0.0504, 0.0493]
 gear:
   slip_speed_mps: 0.002
+  # The tyres' side force grows with the slip angle as JSBSim's default cornering curve
+  # does near zero (landing_gear.hpp): 71 % of side_friction N at 5.95 deg.
+  cornering_slip_deg: 5.95
   # JSBSim contacts: spring lbf/ft x 14.5939 -> N/m, damping lbf s/ft x 14.5939 -> N s/m.
   # BOGEY friction: static 0.8 (braking and side), rolling 0.02; STRUCTURE 0.2.
   contacts:

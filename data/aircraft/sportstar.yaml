@@ -256,6 +256,9 @@ propulsion:
         power_coefficient: [0.099, 0.105, 0.105, 0.099, 0.09, 0.0795, 0.07515, 0.07035, 0.0639, 0.054, 0.0423, 0.02865, 0.02325, 0.02865, 0.0423, 0.054, 0.0639, 0.07035, 0.07515, 0.0774, 0.07875, 0.07875, 0.0783, 0.07665, 0.0756, 0.07395]
 gear:
   slip_speed_mps: 0.002
+  # The tyres' side force grows with the slip angle as JSBSim's default cornering curve
+  # does near zero (landing_gear.hpp): 71 % of side_friction N at 5.95 deg.
+  cornering_slip_deg: 5.95
   # Static deflection about 5 cm; damping ratio about 0.5 on each wheel's share of the mass
   # (nose 16 %, each main 42 %: k = share g / 0.05 m, c = 2 0.5 sqrt(k share)).
   contacts:

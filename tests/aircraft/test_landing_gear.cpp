@@ -7,10 +7,12 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "common/units.hpp"
 
 using namespace aw::aircraft;
+namespace units = aw::units;
 
 namespace {
 
@@ -157,4 +159,50 @@ TEST_CASE("bad gear data names file, line and key") {
   CHECK_THROWS_WITH_AS(
       read_gear_params(aw::YamlMap::load_string(head + point + point + bad, "g.yaml")),
       doctest::Contains("g.yaml:5: contacts[2].brake: must be none, left or right"), aw::YamlError);
+}
+
+TEST_CASE("a rolling tyre's side force follows its slip angle with JSBSim's cornering stiffness") {
+  // The C172P's first contact pressed 5 cm in, rolling at 20 m/s. With cornering_slip_deg
+  // 5.95 the side force at a small slip angle a is mu_side N a / 5.95 deg: the slope of
+  // JSBSim's default cornering curve, sin(2.8 atan(0.06 a)) ~ 0.168 a per degree.
+  GearParams g = c172_gear();
+  g.cornering_slip_rad = 5.95 * units::deg;
+  g.points.resize(1);
+  const ContactPoint& c = g.points[0];
+  FlightCondition fc;
+  fc.height_agl_m = c.position_m.z() - 0.05;
+  auto side_force = [&](double slip_deg) {
+    const double a = slip_deg * units::deg;
+    fc.v_ned_mps = 20.0 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    return gear_wrench(g, fc, ControlInputs{}, Eigen::Vector3d::Zero(), 0.0).force_b_n.y();
+  };
+  const double normal = c.spring_npm * 0.05;
+  const double pacejka_slope = std::sin(2.8 * std::atan(0.06 * 0.1)) / 0.1;  // per degree
+  CHECK(-side_force(0.1) / (c.side_friction * normal * 0.1) ==
+        doctest::Approx(pacejka_slope).epsilon(0.01));
+  // At 5.95 deg it gives 71 % of the peak, s(1) = 1/sqrt(2), and it never exceeds it.
+  CHECK(-side_force(5.95) / (c.side_friction * normal) ==
+        doctest::Approx(std::sqrt(0.5)).epsilon(1e-3));
+  CHECK(-side_force(60.0) < c.side_friction * normal);
+  // Without a cornering slip the tyre is the old one: full side force at 20 m/s x 0.1 deg.
+  g.cornering_slip_rad = 0.0;
+  CHECK(-side_force(0.1) / (c.side_friction * normal) > 0.99);
+}
+
+TEST_CASE("a cornering slip angle outside [0, 30] deg names its key") {
+  const std::string point =
+      "  - {name: a, position_m: [0, 0, 1], spring_npm: 1000, damping_nspm: 10, "
+      "rolling_friction: 0.02, braking_friction: 0.8, side_friction: 0.8, max_steer_deg: 0, "
+      "brake: none}\n";
+  const std::pair<const char*, const char*> cases[] = {
+      {"45", "g.yaml:2: cornering_slip_deg: must lie in [0, 30]"},
+      {"-1", "g.yaml:2: cornering_slip_deg: must lie in [0, 30]"},
+      {".nan", "g.yaml:2: cornering_slip_deg: must be a finite number"}};
+  for (const auto& [bad, message] : cases) {
+    CAPTURE(bad);
+    const std::string text = std::string("slip_speed_mps: 0.05\ncornering_slip_deg: ") + bad +
+                             "\ncontacts:\n" + point + point + point;
+    CHECK_THROWS_WITH_AS(read_gear_params(aw::YamlMap::load_string(text, "g.yaml")),
+                         doctest::Contains(message), aw::YamlError);
+  }
 }
