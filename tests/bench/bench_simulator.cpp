@@ -6,8 +6,9 @@
 //   ./build/release/tests/bench/bench_simulator
 //
 // Counters: p50_us, p99_us, max_us (per-frame wall time over all frames of all
-// iterations; a loaded machine shows its preemptions in max_us), mean_us (mean wall time
-// per frame), and per run the integrator's steps, restarts and Jacobian evaluations.
+// iterations; a loaded machine shows its preemptions in max_us), over_20us_pct (the share
+// of frames over 20 us), mean_us (mean wall time per frame), and per run the integrator's
+// steps, restarts and Jacobian evaluations.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -67,6 +68,11 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
   bench.counters["p50_us"] = percentile(frame_s, 0.50) * 1e6;
   bench.counters["p99_us"] = percentile(frame_s, 0.99) * 1e6;
   bench.counters["max_us"] = percentile(frame_s, 1.0) * 1e6;
+  // The share of frames over the 20 us budget: a p99 under it needs this under 1 %.
+  const auto over =
+      std::count_if(frame_s.begin(), frame_s.end(), [](double s) { return s > 20e-6; });
+  bench.counters["over_20us_pct"] = 100.0 * static_cast<double>(over) /
+                                    static_cast<double>(std::max<std::size_t>(frame_s.size(), 1));
   double total_s = 0.0;
   for (const double s : frame_s) total_s += s;
   bench.counters["mean_us"] = total_s / static_cast<double>(std::max(frames, 1L)) * 1e6;
