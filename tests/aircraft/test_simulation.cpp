@@ -245,107 +245,101 @@ TEST_CASE("the integrator restarts only when the controls change, and reports it
   CHECK(sim.stats().rhs_evaluations >= sim.stats().steps);
 }
 
-TEST_CASE("a control ramp held per frame follows the exact solution") {
-  // A thrust along the body x axis proportional to the throttle, which ramps up by a
-  // step each frame (piecewise constant, as a scenario's ramp arrives). No rotation, flat
-  // Earth: the exact horizontal velocity after frame k is the sum of a u_i dt, and the
-  // position the sum of the frames' exact quadratics.
-  class Thruster : public ForceModel {
-   public:
-    explicit Thruster(double mass_kg) : mass_kg_(mass_kg) {}
-    Wrench evaluate(const FlightCondition&, const ControlInputs& u, std::span<const double>,
-                    std::span<double>) const override {
-      Wrench w;
-      w.force_b_n.x() = mass_kg_ * 5.0 * u.throttle;  // 5 m/s^2 at full throttle
-      return w;
-    }
+namespace {
 
-   private:
-    double mass_kg_;
-  };
+// A thrust along the body x axis proportional to the throttle: 5 m/s^2 at full throttle.
+class Thruster : public ForceModel {
+ public:
+  explicit Thruster(double mass_kg) : mass_kg_(mass_kg) {}
+  Wrench evaluate(const FlightCondition&, const ControlInputs& u, std::span<const double>,
+                  std::span<double>) const override {
+    Wrench w;
+    w.force_b_n.x() = mass_kg_ * 5.0 * u.throttle;
+    return w;
+  }
+
+ private:
+  double mass_kg_;
+};
+
+// The Thruster on a body at 1000 m (tolerances 1e-9) through 200 frames of a throttle at 0
+// for 1 s, then ramping to full over 2 s, sampled once a frame and given with `hold`; next
+// to it the exact solution. Over frame k the acceleration goes from a0 to a1 (a0 = a1 =
+// 5 u_k under a step hold; 5 u_(k-1) to 5 u_k under a linear one), so the velocity gains
+// (a0 + a1) dt / 2 and the position v dt + (a0 / 3 + a1 / 6) dt^2.
+struct RampFlight {
+  RigidBodyState end;
+  double v_exact_mps = 0.0;
+  double x_exact_m = 0.0;
+  long restarts = 0;
+  double throttle_mid_frame_60 = 0.0;  // what the right-hand side saw half way through it
+  double throttle_end_frame_60 = 0.0;
+};
+
+RampFlight fly_ramp(IntegrationMethod method, ControlHold hold) {
+  AircraftParams p = body(EarthModel::flat, asymmetric, 1e-9);
+  p.integrator.method = method;
+  Simulation sim(p, std::make_shared<Thruster>(p.mass.mass_kg), at_height(1000.0), no_ground());
+  const long restarts_before = sim.stats().reinits;
+  RampFlight f;
+  ControlInputs u;
+  for (int k = 1; k <= 200; ++k) {
+    const double before = u.throttle;
+    u.throttle = k <= 40 ? 0.0 : std::min(1.0, (k - 40) / 80.0);
+    const double a0 = 5.0 * (hold == ControlHold::linear ? before : u.throttle);
+    const double a1 = 5.0 * u.throttle;
+    f.x_exact_m += f.v_exact_mps * frame_s + (a0 / 3.0 + a1 / 6.0) * frame_s * frame_s;
+    f.v_exact_mps += 0.5 * (a0 + a1) * frame_s;
+    sim.advance_to(k * frame_s, u, hold);
+    if (k == 60) {
+      f.throttle_mid_frame_60 = sim.controls_at((k - 0.5) * frame_s).throttle;
+      f.throttle_end_frame_60 = sim.controls_at(k * frame_s).throttle;
+    }
+  }
+  f.end = sim.rigid_body_state();
+  f.restarts = sim.stats().reinits - restarts_before;
+  MESSAGE("v err ", f.end.v_b_mps.x() - f.v_exact_mps, " x err ",
+          f.end.position_m.x() - f.x_exact_m);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("a control ramp held per frame follows the exact solution") {
+  // Held per frame, the ramp is a staircase whose acceleration is constant over each
+  // frame, which both methods integrate exactly.
   for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
     CAPTURE(static_cast<int>(method));
-    AircraftParams p = body(EarthModel::flat, asymmetric, 1e-9);
-    p.integrator.method = method;
-    Simulation sim(p, std::make_shared<Thruster>(p.mass.mass_kg), at_height(1000.0), no_ground());
-    const long restarts_before = sim.stats().reinits;
-    double v = 0.0;
-    double x = 0.0;
-    ControlInputs u;
-    for (int k = 1; k <= 200; ++k) {
-      u.throttle = k <= 40 ? 0.0 : std::min(1.0, (k - 40) / 80.0);  // 2 s ramp after 1 s
-      const double a = 5.0 * u.throttle;
-      x += v * frame_s + 0.5 * a * frame_s * frame_s;
-      v += a * frame_s;
-      sim.advance_to(k * frame_s, u);
-    }
-    const RigidBodyState& s = sim.rigid_body_state();
-    MESSAGE("v err ", s.v_b_mps.x() - v, " x err ", s.position_m.x() - x);
-    CHECK(s.v_b_mps.x() == doctest::Approx(v).epsilon(1e-12));
-    CHECK(s.position_m.x() == doctest::Approx(x).epsilon(1e-7));
+    const RampFlight f = fly_ramp(method, ControlHold::step);
+    CHECK(f.end.v_b_mps.x() == doctest::Approx(f.v_exact_mps).epsilon(1e-12));
+    CHECK(f.end.position_m.x() == doctest::Approx(f.x_exact_m).epsilon(1e-7));
+    CHECK(f.throttle_mid_frame_60 == doctest::Approx(20.0 / 80.0));
     // Adams restarts at each of the ramp's 80 changes; BDF only at the first, after a
     // frame that overshot; neither while the throttle is held.
-    const long restarts = sim.stats().reinits - restarts_before;
-    CHECK(restarts == (method == IntegrationMethod::adams ? 80 : 1));
+    CHECK(f.restarts == (method == IntegrationMethod::adams ? 80 : 1));
   }
 }
 
 TEST_CASE("under a linear hold a ramp sampled per frame is the ramp itself") {
-  // The thrust of the test above, but each frame's throttle is reached at the frame's end,
-  // from the last frame's at its start: the acceleration is linear over each frame, a0 to
-  // a1, so the velocity gains (a0 + a1) dt / 2 and the position v dt + (a0 / 3 + a1 / 6) dt^2.
-  // The ramp sampled per frame is then exactly the ramp, which a step hold only
+  // Each frame's throttle is reached at the frame's end, from the last frame's at its
+  // start: the ramp sampled per frame is then exactly the ramp, which a step hold only
   // approximates by a staircase.
-  class Thruster : public ForceModel {
-   public:
-    explicit Thruster(double mass_kg) : mass_kg_(mass_kg) {}
-    Wrench evaluate(const FlightCondition&, const ControlInputs& u, std::span<const double>,
-                    std::span<double>) const override {
-      Wrench w;
-      w.force_b_n.x() = mass_kg_ * 5.0 * u.throttle;
-      return w;
-    }
-
-   private:
-    double mass_kg_;
-  };
   for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
     CAPTURE(static_cast<int>(method));
-    AircraftParams p = body(EarthModel::flat, asymmetric, 1e-9);
-    p.integrator.method = method;
-    Simulation sim(p, std::make_shared<Thruster>(p.mass.mass_kg), at_height(1000.0), no_ground());
-    const long restarts_before = sim.stats().reinits;
-    double v = 0.0;
-    double x = 0.0;
-    double throttle_before = 0.0;
-    ControlInputs u;
-    for (int k = 1; k <= 200; ++k) {
-      u.throttle = k <= 40 ? 0.0 : std::min(1.0, (k - 40) / 80.0);
-      const double a0 = 5.0 * throttle_before;
-      const double a1 = 5.0 * u.throttle;
-      x += v * frame_s + (a0 / 3.0 + a1 / 6.0) * frame_s * frame_s;
-      v += 0.5 * (a0 + a1) * frame_s;
-      sim.advance_to(k * frame_s, u, ControlHold::linear);
-      throttle_before = u.throttle;
-      if (k == 60) {
-        // Mid-frame the right-hand side sees the mean of the two frames' throttles.
-        CHECK(sim.controls_at((k - 0.5) * frame_s).throttle ==
-              doctest::Approx((19.5 / 80.0)).epsilon(1e-12));
-        CHECK(sim.controls_at(k * frame_s).throttle == doctest::Approx(20.0 / 80.0));
-      }
-    }
-    const RigidBodyState& s = sim.rigid_body_state();
-    MESSAGE("v err ", s.v_b_mps.x() - v, " x err ", s.position_m.x() - x);
+    const RampFlight f = fly_ramp(method, ControlHold::linear);
+    // Mid-frame the right-hand side sees the mean of the two frames' throttles.
+    CHECK(f.throttle_mid_frame_60 == doctest::Approx(19.5 / 80.0).epsilon(1e-12));
+    CHECK(f.throttle_end_frame_60 == doctest::Approx(20.0 / 80.0));
     // Within the integrator's tolerance (1e-9): the acceleration is no longer constant
     // over a step, so, unlike the staircase, it is not integrated exactly.
-    CHECK(s.v_b_mps.x() == doctest::Approx(v).epsilon(1e-8));
-    CHECK(s.position_m.x() == doctest::Approx(x).epsilon(1e-8));
+    CHECK(f.end.v_b_mps.x() == doctest::Approx(f.v_exact_mps).epsilon(1e-8));
+    CHECK(f.end.position_m.x() == doctest::Approx(f.x_exact_m).epsilon(1e-8));
     // The throttle at k dt is u_k: the ramp runs from 40 dt to 120 dt at 2.5 m/s^2 mean,
     // then full thrust to 200 dt.
-    CHECK(s.v_b_mps.x() ==
+    CHECK(f.end.v_b_mps.x() ==
           doctest::Approx(5.0 * 0.5 * 80 * frame_s + 5.0 * 80 * frame_s).epsilon(1e-8));
     // Continuous inputs, every frame ending on a step: neither method restarts.
-    CHECK(sim.stats().reinits == restarts_before);
+    CHECK(f.restarts == 0);
   }
 }
 
