@@ -11,8 +11,11 @@ function(aw_add_test_suite name)
     AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AW_BINARY_DIR="${PROJECT_BINARY_DIR}")
   aw_target_warnings(test_${name})
   # doctest_discover_tests splits a test name at ';' into CTest tests that run nothing and
-  # pass: such a name is refused here rather than silently never run.
+  # pass: such a name is refused here rather than silently never run. The sources are
+  # configure dependencies, so an edit is checked by the next build, not only by a fresh
+  # configure.
   foreach(source IN LISTS ARG_SOURCES)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${source}")
     file(STRINGS "${source}" bad REGEX "TEST_CASE\\(\"[^\"]*;")
     if(bad)
       message(FATAL_ERROR "${source}: a TEST_CASE name contains ';' (CTest would split it): ${bad}")

@@ -343,7 +343,7 @@ TEST_CASE("under a linear hold a ramp sampled per frame is the ramp itself") {
   }
 }
 
-TEST_CASE("a step under a linear hold becomes a one-frame ramp; under a step hold it stays") {
+TEST_CASE("a step under a linear hold becomes a one-frame ramp, under a step hold it stays") {
   Simulation sim(body(EarthModel::flat, asymmetric), nullptr, at_height(1000.0));
   ControlInputs c;
   c.elevator = 0.4;
