@@ -1,5 +1,5 @@
 // A flight: one aircraft integrated with CVODE (SUNDIALS 6.4) from frame to frame with
-// piecewise-constant controls.
+// piecewise-constant or piecewise-linear controls.
 //
 //   Simulation sim(aircraft.params, aircraft.forces, initial, environment);
 //   for each frame: sim.advance_to(t, controls); publish(sim.state());
@@ -13,10 +13,11 @@
 // step and need no Jacobian. BDF with a dense Newton solver is there for stiff cases
 // (stiff landing-gear springs, fast actuators), chosen in the aircraft file.
 //
-// Discontinuities: the controls and the turbulence velocity are constant over a frame
-// and may jump between frames; an unchanged input keeps CVODE's step size and order
-// history. What a change needs depends on the method, measured on a throttle ramp held
-// per frame against its exact solution (test_simulation, tolerances 1e-9):
+// Discontinuities: under ControlHold::step the controls and the turbulence velocity are
+// constant over a frame and may jump between frames; an unchanged input keeps CVODE's
+// step size and order history. What a change needs depends on the method, measured on a
+// throttle ramp held per frame against its exact solution (test_simulation, tolerances
+// 1e-9):
 //  - Adams interpolates past derivatives, and a jump in them escapes its error test:
 //    without a restart the velocity is wrong by 8e-6 relative. Adams restarts
 //    (CVodeReInit) at every change; with the restarts the error is 1e-15 in velocity and
@@ -31,15 +32,16 @@
 // A root of a force model's event function (e.g. a wheel touching) restarts it too.
 //
 // Under ControlHold::linear (what the simulator uses) the inputs instead move linearly
-// over each frame from the last frame's values to the new ones, so they are continuous and
-// only their slope changes between frames. A scenario's ramp, sampled once a frame, is then
-// the ramp itself instead of a staircase; a step becomes a one-frame ramp, and a sampled
-// joystick or turbulence signal a polyline. Every frame ends on a step, so no step
-// straddles a kink, and neither method restarts: BDF's error test sees the kinks, and so
-// does Adams', since the derivatives no longer jump (the ramp test of test_simulation, at
-// 1e-9: relative velocity errors of 1.4e-10 for Adams, 8e-10 for BDF). The price is latency: a new
-// input takes effect over the frame instead of at its start, half a frame later on average (12.5 ms
-// at 40 Hz). Measured on the SportStar's take-off at 40 Hz (bench_simulator): 3064 steps and 346
+// over each frame from the last frame's values to the new ones, so they are continuous
+// and only their slope changes between frames. A scenario's ramp, sampled once a frame,
+// is then the ramp itself instead of a staircase; a step becomes a one-frame ramp, and a
+// sampled joystick or turbulence signal a polyline. Every frame ends on a step, so no
+// step straddles a kink, and neither method restarts: BDF's error test sees the kinks,
+// and so does Adams', since the derivatives no longer jump (the ramp test of
+// test_simulation, at 1e-9: relative velocity errors of 1.4e-10 for Adams, 8e-10 for
+// BDF). The price is latency: a new input takes effect over the frame instead of at its
+// start, half a frame later on average (12.5 ms at 40 Hz). Measured on the SportStar's
+// take-off at 40 Hz and tolerances of 1e-6 (bench_simulator): 3064 steps and 346
 // error-test failures under the step hold, 2333 and 21 under the linear one.
 //
 // Events: ground impact (CG height above ground crossing zero downwards) stops the
@@ -121,7 +123,8 @@ class Simulation {
   Simulation& operator=(Simulation&&) = delete;
   ~Simulation();
 
-  // Integrates to t_s (>= time_s()) with the controls held constant. Returns early,
+  // Integrates to t_s (>= time_s()) with the controls held or moving linearly to these
+  // (see ControlHold and the header comment). Returns early,
   // with the state at the impact, if the CG hits the ground. Throws SundialsError if the
   // integrator fails (the message names the call and, for a model failure, the reason).
   void advance_to(double t_s, const ControlInputs& controls, ControlHold hold = ControlHold::step);
