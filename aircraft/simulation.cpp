@@ -44,6 +44,15 @@ constexpr int adams_max_order = 6;
 // 1000).
 constexpr long bdf_jacobian_steps = 1000;
 
+// Adds the counters CVODE keeps (and CVodeReInit zeroes) of `more` to `total`.
+void add_solver_counts(IntegratorStats& total, const IntegratorStats& more) {
+  total.steps += more.steps;
+  total.rhs_evaluations += more.rhs_evaluations;
+  total.jacobian_evaluations += more.jacobian_evaluations;
+  total.linear_solver_setups += more.linear_solver_setups;
+  total.error_test_failures += more.error_test_failures;
+}
+
 bool all_finite(std::span<const double> x) {
   for (const double v : x) {
     if (!std::isfinite(v)) return false;
@@ -219,24 +228,19 @@ void Simulation::set_state(double t_s, const RigidBodyState& state,
   restart();
 }
 
+IntegratorStats Simulation::solver_counts() const {
+  IntegratorStats s;
+  void* mem = cvode_.get();
+  check(CVodeGetNumSteps(mem, &s.steps), "CVodeGetNumSteps");
+  check(CVodeGetNumRhsEvals(mem, &s.rhs_evaluations), "CVodeGetNumRhsEvals");
+  if (!adams_) check(CVodeGetNumJacEvals(mem, &s.jacobian_evaluations), "CVodeGetNumJacEvals");
+  check(CVodeGetNumLinSolvSetups(mem, &s.linear_solver_setups), "CVodeGetNumLinSolvSetups");
+  check(CVodeGetNumErrTestFails(mem, &s.error_test_failures), "CVodeGetNumErrTestFails");
+  return s;
+}
+
 void Simulation::restart() {
-  long steps = 0;
-  long rhs = 0;
-  check(CVodeGetNumSteps(cvode_.get(), &steps), "CVodeGetNumSteps");
-  check(CVodeGetNumRhsEvals(cvode_.get(), &rhs), "CVodeGetNumRhsEvals");
-  steps_before_reinit_ += steps;
-  rhs_before_reinit_ += rhs;
-  long setups = 0;
-  long failures = 0;
-  check(CVodeGetNumLinSolvSetups(cvode_.get(), &setups), "CVodeGetNumLinSolvSetups");
-  check(CVodeGetNumErrTestFails(cvode_.get(), &failures), "CVodeGetNumErrTestFails");
-  setups_before_reinit_ += setups;
-  failures_before_reinit_ += failures;
-  if (!adams_) {
-    long jacobians = 0;
-    check(CVodeGetNumJacEvals(cvode_.get(), &jacobians), "CVodeGetNumJacEvals");
-    jacobians_before_reinit_ += jacobians;
-  }
+  add_solver_counts(before_reinit_, solver_counts());
   check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
   roots_at_end_valid_ = false;
   ++reinits_;
@@ -424,19 +428,8 @@ AircraftState Simulation::state() const {
 }
 
 IntegratorStats Simulation::stats() const {
-  IntegratorStats s;
-  check(CVodeGetNumSteps(cvode_.get(), &s.steps), "CVodeGetNumSteps");
-  check(CVodeGetNumRhsEvals(cvode_.get(), &s.rhs_evaluations), "CVodeGetNumRhsEvals");
-  if (!adams_)
-    check(CVodeGetNumJacEvals(cvode_.get(), &s.jacobian_evaluations), "CVodeGetNumJacEvals");
-  s.steps += steps_before_reinit_;
-  s.rhs_evaluations += rhs_before_reinit_;
-  s.jacobian_evaluations += jacobians_before_reinit_;
-  check(CVodeGetNumLinSolvSetups(cvode_.get(), &s.linear_solver_setups),
-        "CVodeGetNumLinSolvSetups");
-  check(CVodeGetNumErrTestFails(cvode_.get(), &s.error_test_failures), "CVodeGetNumErrTestFails");
-  s.linear_solver_setups += setups_before_reinit_;
-  s.error_test_failures += failures_before_reinit_;
+  IntegratorStats s = solver_counts();
+  add_solver_counts(s, before_reinit_);
   s.frames_repeated = frames_repeated_;
   s.reinits = reinits_;
   s.root_returns = root_returns_;

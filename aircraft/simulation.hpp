@@ -157,6 +157,9 @@ class Simulation {
 
  private:
   void restart();
+  // CVODE's own counters since the last restart (steps, right-hand sides, Jacobians,
+  // setups, error-test failures).
+  IntegratorStats solver_counts() const;
   void copy_out_of_solver();
   // The linear hold's weight of the interval's end inputs at t_s (1 under a step hold).
   double hold_weight(double t_s) const;
@@ -189,11 +192,8 @@ class Simulation {
   long reinits_ = 0;
   long root_returns_ = 0;
   long frames_repeated_ = 0;
-  long steps_before_reinit_ = 0;  // CVodeReInit zeroes CVODE's counters
-  long rhs_before_reinit_ = 0;
-  long jacobians_before_reinit_ = 0;
-  long setups_before_reinit_ = 0;
-  long failures_before_reinit_ = 0;
+  // CVODE's work counters up to the last CVodeReInit, which zeroes them.
+  IntegratorStats before_reinit_;
   int n_roots_ = 0;
   bool roots_watched_ = false;
   bool adams_ = true;

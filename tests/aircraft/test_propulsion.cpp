@@ -115,6 +115,13 @@ PistonEngineParams piston_of(const std::string& file) {
   return read_propulsion_params(root.map("propulsion")).pistons.at(0);
 }
 
+// The whole force model of a data file, about its CG.
+Airframe airframe_of(const std::string& file) {
+  const auto root = aw::YamlMap::load_file(file);
+  const auto cg = root.map("mass").array<3>("cg_m");
+  return Airframe(read_airframe_params(root, {cg[0], cg[1], cg[2]}));
+}
+
 PistonEngineParams c172_engine() {
   return piston_of(c172_file);
 }
@@ -185,9 +192,7 @@ TEST_CASE("static propeller: the torque balance speed, and T = C_T(0) rho n^2 D^
   const PistonEngineParams e = c172_engine();
   const double rho = 1.225;
   const double d = 75.0 * units::inch;
-  const auto root = aw::YamlMap::load_file(c172_file);
-  const auto cg = root.map("mass").array<3>("cg_m");
-  const Airframe c172(read_airframe_params(root, {cg[0], cg[1], cg[2]}));
+  const Airframe c172 = airframe_of(c172_file);
   std::vector<double> x(c172.state_size());
   ControlInputs u;
   u.throttle = 1.0;
@@ -213,9 +218,7 @@ TEST_CASE("at 28 m/s the balance holds with C_T and C_P interpolated by hand at 
   const double rho = 1.225;
   const double d = 75.0 * units::inch;
   const double v = 28.0;
-  const auto root = aw::YamlMap::load_file(c172_file);
-  const auto cg = root.map("mass").array<3>("cg_m");
-  const Airframe c172(read_airframe_params(root, {cg[0], cg[1], cg[2]}));
+  const Airframe c172 = airframe_of(c172_file);
   std::vector<double> x(c172.state_size());
   ControlInputs u;
   u.throttle = 1.0;
