@@ -157,7 +157,7 @@ int run_pose(const IkOptions& o, const pf::Geometry& g) {
   const pf::Pose pose = pf::offset_pose(g, v);
   const pf::Feasibility f = pf::assess(g, pose);
   const pf::PullBack limited = pf::pull_back(g, pf::neutral_pose(g), pose);
-  const pf::InverseKinematics limited_ik = pf::inverse_kinematics(g, limited.pose);
+  const pf::InverseKinematics& limited_ik = limited.ik;
   const bool rotary = g.type == pf::ActuatorType::rotary_servo;
   std::vector<int> targets;
   if (rotary) {

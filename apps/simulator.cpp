@@ -227,7 +227,7 @@ const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
   out_.platform_displacement_m = pf::displacement_from_neutral(g, out_.command.pose);
 
   // 7. actuators
-  const pf::InverseKinematics ik = pf::inverse_kinematics(g, out_.command.pose);
+  const pf::InverseKinematics& ik = out_.command.ik;
   for (std::size_t i = 0; i < 6; ++i) out_.leg_lengths_m[i] = ik.leg_lengths_m[i];
   if (g.type == pf::ActuatorType::rotary_servo) {
     for (std::size_t i = 0; i < 6; ++i)

@@ -66,10 +66,14 @@ Feasibility assess(const Geometry& geometry, const Pose& pose) {
   return f;
 }
 
-bool is_feasible(const Geometry& geometry, const Pose& pose) {
-  InverseKinematics ik;
+bool is_feasible(const Geometry& geometry, const Pose& pose, InverseKinematics& ik) {
   if (!actuators_feasible(geometry, pose, ik)) return false;
   return !conditioning(geometry, kinematic_jacobian(geometry, ik, pose.p_w_m)).near_singular;
+}
+
+bool is_feasible(const Geometry& geometry, const Pose& pose) {
+  InverseKinematics ik;
+  return is_feasible(geometry, pose, ik);
 }
 
 double reach_bound_m(const Geometry& geometry) {
@@ -162,14 +166,20 @@ double condition_boundary(const Geometry& geometry, const Pose& start, const Pos
 
 PullBack pull_back_from(const Geometry& geometry, const Pose& start, const Pose& request,
                         bool start_checked) {
+  // A pose found on the rarer paths below, with its IK.
+  const auto limited_to = [&](const Pose& p) {
+    return PullBack{p, inverse_kinematics(geometry, p), true};
+  };
   if (!is_finite(request)) {
-    if (start_checked || is_feasible(geometry, start)) return {start, true};
-    return {neutral_pose(geometry), true};
+    if (start_checked || is_feasible(geometry, start)) return limited_to(start);
+    return limited_to(neutral_pose(geometry));
   }
   const Pose target = clamp_to_box(geometry, request);
   const bool clamped = target.p_w_m != request.p_w_m || target.roll_rad != request.roll_rad ||
                        target.pitch_rad != request.pitch_rad || target.yaw_rad != request.yaw_rad;
-  if (!clamped && is_feasible(geometry, target)) return {target, false};
+  // The common case: the request is feasible, and the IK that showed it is the answer's.
+  PullBack as_asked{target, {}, false};
+  if (!clamped && is_feasible(geometry, target, as_asked.ik)) return as_asked;
 
   const double lc = geometry.characteristic_length_m;
   const double distance =
@@ -193,12 +203,12 @@ PullBack pull_back_from(const Geometry& geometry, const Pose& start, const Pose&
       bisect(0.0, 1.0, [&](const Pose& p) { return actuators_feasible(geometry, p, ik); });
   const Pose at_limits = interpolate(start, target, t_limits);
   const double f_limits = conditioning_margin(geometry, at_limits);
-  if (f_limits >= 0.0) return {at_limits, true};
+  if (f_limits >= 0.0) return limited_to(at_limits);
   // Every pose the second pass keeps has passed the full test (margin >= 0).
   const double t = condition_boundary(geometry, start, target, t_limits, f_limits, steps);
-  if (t >= 0.0) return {interpolate(start, target, t), true};
+  if (t >= 0.0) return limited_to(interpolate(start, target, t));
   // Only when the start itself was not feasible: start again from neutral.
-  if (start_checked) return {start, true};
+  if (start_checked) return limited_to(start);
   return pull_back_from(geometry, neutral_pose(geometry), request, true);
 }
 

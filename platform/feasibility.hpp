@@ -39,6 +39,8 @@ struct Feasibility {
 Feasibility assess(const Geometry& geometry, const Pose& pose);
 // The same verdict, stopping at the first failed test (for the per-frame limiter).
 bool is_feasible(const Geometry& geometry, const Pose& pose);
+// The same, keeping the IK it computed: the pose's whole IK when it returns true.
+bool is_feasible(const Geometry& geometry, const Pose& pose, InverseKinematics& ik);
 
 inline constexpr double kMinServoTransmission = 0.2;  // sin(11.5 deg)
 
@@ -54,6 +56,7 @@ double reach_bound_m(const Geometry& geometry);
 
 struct PullBack {
   Pose pose;             // feasible
+  InverseKinematics ik;  // of pose
   bool limited = false;  // the request was not feasible as it came
 };
 

@@ -18,20 +18,24 @@ MotionLimiterState initial_limiter_state(const Geometry& geometry) {
 
 namespace {
 
-LimitedCommand hold(MotionLimiterState& state) {
+LimitedCommand hold(const Geometry& geometry, MotionLimiterState& state) {
   state.velocities.fill(0.0);
   LimitedCommand c;
   c.pose = state.pose;
+  c.ik = inverse_kinematics(geometry, state.pose);
   c.positions = state.positions;
   c.velocities = state.velocities;
   return c;
 }
 
-// The pose's own IK gives the commanded actuators (FK found the intended assembly).
-bool reproduces(const Geometry& geometry, const Pose& pose, const PerLeg& q) {
-  const PerLeg ik = actuator_positions(geometry, inverse_kinematics(geometry, pose));
+// The pose's own IK, kept in ik, gives the commanded actuators (FK found the intended
+// assembly).
+bool reproduces(const Geometry& geometry, const Pose& pose, const PerLeg& q,
+                InverseKinematics& ik) {
+  ik = inverse_kinematics(geometry, pose);
+  const PerLeg positions = actuator_positions(geometry, ik);
   for (std::size_t i = 0; i < kLegs; ++i) {
-    if (!(std::abs(ik[i] - q[i]) <= 1e-9)) return false;
+    if (!(std::abs(positions[i] - q[i]) <= 1e-9)) return false;
   }
   return true;
 }
@@ -44,7 +48,7 @@ LimitedCommand limit_motion(const Geometry& geometry, const ActuatorLimits& limi
   if (!std::isfinite(dt_s) || !(dt_s > 0.0)) {
     ++state.rejected_frames;
     ++state.limited_frames;
-    LimitedCommand c = hold(state);
+    LimitedCommand c = hold(geometry, state);
     c.rate_limited = true;
     c.out_of_range = state.time_s < state.out_of_range_until_s;
     return c;
@@ -59,7 +63,7 @@ LimitedCommand limit_motion(const Geometry& geometry, const ActuatorLimits& limi
     ++state.pose_limited_frames;
     state.out_of_range_until_s = state.time_s + kOutOfRangeHold_s;
   }
-  const PerLeg target = actuator_positions(geometry, inverse_kinematics(geometry, pulled.pose));
+  const PerLeg target = actuator_positions(geometry, pulled.ik);
 
   // 2. Rate limiting per actuator.
   PerLeg q{}, v{};
@@ -84,12 +88,13 @@ LimitedCommand limit_motion(const Geometry& geometry, const ActuatorLimits& limi
   // 3. The pose that the limited actuators produce.
   LimitedCommand c;
   c.pose = pulled.pose;
+  c.ik = pulled.ik;
   if (rate_limited) {
     const ForwardKinematics fk = forward_kinematics(geometry, q, state.pose, {12, 1e-12});
-    if (!fk.ok() || !is_feasible(geometry, fk.pose) || !reproduces(geometry, fk.pose, q)) {
+    if (!fk.ok() || !is_feasible(geometry, fk.pose) || !reproduces(geometry, fk.pose, q, c.ik)) {
       ++state.limited_frames;
       ++state.rate_limited_frames;
-      LimitedCommand held = hold(state);
+      LimitedCommand held = hold(geometry, state);
       held.pose_limited = pulled.limited;
       held.rate_limited = true;
       held.out_of_range = state.time_s < state.out_of_range_until_s;

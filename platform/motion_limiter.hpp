@@ -22,6 +22,7 @@
 #include <cstdint>
 
 #include "platform/geometry.hpp"
+#include "platform/inverse_kinematics.hpp"
 #include "platform/pose.hpp"
 
 namespace aw::platform {
@@ -43,8 +44,9 @@ struct MotionLimiterState {
 };
 
 struct LimitedCommand {
-  Pose pose;           // feasible
-  PerLeg positions{};  // what to send: leg lengths (m) or servo arm angles (rad)
+  Pose pose;             // feasible
+  InverseKinematics ik;  // of pose: positions are its leg lengths or arm angles
+  PerLeg positions{};    // what to send: leg lengths (m) or servo arm angles (rad)
   PerLeg velocities{};
   bool pose_limited = false;
   bool rate_limited = false;

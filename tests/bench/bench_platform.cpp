@@ -3,6 +3,8 @@
 // so the bisection runs its full number of steps), plus a whole limiter frame.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -183,6 +185,24 @@ void BM_LimitMotionFrameServos(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LimitMotionFrameServos);
+
+// The common frame: a feasible request the actuators can follow (a 1 mm, 0.5 Hz surge at
+// 40 Hz), so the limiter checks the pose, keeps its IK and passes it through.
+void BM_LimitMotionFrameFeasibleServos(benchmark::State& state) {
+  const pf::Geometry& g = model();
+  const pf::ActuatorLimits limits = pf::actuator_limits(g);
+  pf::MotionLimiterState s = pf::initial_limiter_state(g);
+  const pf::Pose neutral = pf::neutral_pose(g);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    pf::Pose request = neutral;
+    request.p_w_m.x() += 1e-3 * std::sin(2.0 * std::numbers::pi * 0.5 * 0.025 * double(k++));
+    const pf::LimitedCommand c = pf::limit_motion(g, limits, s, request, 0.025);
+    benchmark::DoNotOptimize(c.positions.data());
+  }
+  state.counters["limited_frames"] = static_cast<double>(s.limited_frames);
+}
+BENCHMARK(BM_LimitMotionFrameFeasibleServos);
 
 }  // namespace
 

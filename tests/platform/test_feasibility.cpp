@@ -23,6 +23,16 @@ double fraction_along(const Pose& from, const Pose& to, const Pose& p) {
   return t;
 }
 
+// The IK a pull-back hands over is its pose's own, leg by leg.
+bool carries_its_ik(const Geometry& g, const PullBack& r) {
+  const InverseKinematics ik = inverse_kinematics(g, r.pose);
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    if (!(std::abs(ik.leg_lengths_m[i] - r.ik.leg_lengths_m[i]) <= 1e-12)) return false;
+    if (!(std::abs(ik.servo_angles_rad[i] - r.ik.servo_angles_rad[i]) <= 1e-12)) return false;
+  }
+  return r.ik.reachable;
+}
+
 }  // namespace
 
 TEST_CASE("a feasible request passes unchanged") {
@@ -34,6 +44,7 @@ TEST_CASE("a feasible request passes unchanged") {
     CHECK_FALSE(r.limited);
     CHECK(r.pose.p_w_m == p.p_w_m);
     CHECK(r.pose.roll_rad == p.roll_rad);
+    CHECK(carries_its_ik(g, r));
   }
 }
 
@@ -49,6 +60,7 @@ TEST_CASE("an infeasible request is pulled back along the line to the workspace 
     const PullBack r = pull_back(*g, start, request);
     CHECK(r.limited);
     CHECK(is_feasible(*g, r.pose));
+    CHECK(carries_its_ik(*g, r));
     const double t = fraction_along(start, request, r.pose);
     CHECK(t > 0.0);
     CHECK(t < 1.0);
@@ -71,6 +83,7 @@ TEST_CASE("NaN, infinities and absurd sizes never come back as a command") {
       const PullBack r = pull_back(g, last, request);
       CHECK(r.limited);
       CHECK(is_feasible(g, r.pose));
+      CHECK(carries_its_ik(g, r));
       if (!std::isfinite(bad)) {
         CHECK(r.pose.p_w_m == last.p_w_m);  // holds the last feasible pose
       }
@@ -86,6 +99,7 @@ TEST_CASE("an infeasible 'last feasible' pose is not trusted: the line starts at
   request.p_w_m.x() += 1.0;
   const PullBack r = pull_back(g, bogus, request);
   CHECK(is_feasible(g, r.pose));
+  CHECK(carries_its_ik(g, r));
   CHECK(r.pose.p_w_m.z() == doctest::Approx(neutral_pose(g).p_w_m.z()));
   CHECK(r.pose.p_w_m.x() > 0.2);  // the full-size base surges more than 0.2 m
 }
@@ -114,6 +128,7 @@ TEST_CASE("where the condition number bound binds first, the pull-back stops on 
   REQUIRE_FALSE(far.feasible());
   const PullBack r = pull_back(g, start, request);
   CHECK(r.limited);
+  CHECK(carries_its_ik(g, r));
   const Feasibility f = assess(g, r.pose);
   CHECK(f.feasible());
   const double t = fraction_along(start, request, r.pose);

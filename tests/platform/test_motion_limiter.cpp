@@ -24,10 +24,16 @@ struct CommandChecks {
   int too_fast = 0;
   int inconsistent = 0;
   int infeasible = 0;
+  int stale_ik = 0;  // the command's IK is not its pose's
   void check(const Geometry& g, const ActuatorLimits& lim, const PerLeg& before,
              const LimitedCommand& c, double dt) {
-    const PerLeg ik = actuator_positions(g, inverse_kinematics(g, c.pose));
+    const InverseKinematics pose_ik = inverse_kinematics(g, c.pose);
+    const PerLeg ik = actuator_positions(g, pose_ik);
     for (std::size_t i = 0; i < kLegs; ++i) {
+      if (!(std::abs(pose_ik.leg_lengths_m[i] - c.ik.leg_lengths_m[i]) <= 1e-12) ||
+          !(std::abs(pose_ik.servo_angles_rad[i] - c.ik.servo_angles_rad[i]) <= 1e-12)) {
+        ++stale_ik;
+      }
       if (!(c.positions[i] >= lim.min[i] && c.positions[i] <= lim.max[i])) ++outside_limits;
       const double step = std::abs(c.positions[i] - before[i]);
       if (!(step <= lim.max_speed[i] * std::min(dt, kMaxFrameStep_s) * (1 + 1e-9) + 1e-15)) {
@@ -94,6 +100,7 @@ TEST_CASE("fuzz: random and extreme requests never give a command outside limits
     CHECK(checks.too_fast == 0);
     CHECK(checks.inconsistent == 0);
     CHECK(checks.infeasible == 0);
+    CHECK(checks.stale_ik == 0);
     CHECK(state.rejected_frames > 0);
     CHECK(state.pose_limited_frames > 0);
   }
