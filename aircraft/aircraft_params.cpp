@@ -101,8 +101,10 @@ IntegratorParams read_integrator(const YamlMap& root) {
     integrator.method = IntegrationMethod::adams;
   } else if (method == "bdf") {
     integrator.method = IntegrationMethod::bdf;
+  } else if (method == "auto") {
+    integrator.method = IntegrationMethod::automatic;
   } else {
-    section->fail("method", "must be 'adams' or 'bdf' (got '" + method + "')");
+    section->fail("method", "must be 'adams', 'bdf' or 'auto' (got '" + method + "')");
   }
   if (section->has("rtol")) integrator.rtol = section->in_range("rtol", 1e-14, 1e-2);
   if (section->has("atol")) integrator.atol = section->in_range("atol", 1e-16, 1.0);

@@ -37,7 +37,10 @@ struct MassProperties {
   Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Identity();  // tensor about the CG
 };
 
-enum class IntegrationMethod { adams, bdf };
+// adams: Adams-Moulton with fixed-point iteration; bdf: BDF with a dense Newton solver;
+// automatic: Adams in the air and BDF while the landing gear may reach the ground, where
+// the tyres and struts make the equations stiff (simulation.hpp).
+enum class IntegrationMethod { adams, bdf, automatic };
 
 struct IntegratorParams {
   IntegrationMethod method = IntegrationMethod::adams;

@@ -44,6 +44,10 @@ constexpr int adams_max_order = 6;
 // 1000).
 constexpr long bdf_jacobian_steps = 1000;
 
+// IntegrationMethod::automatic: how far above the root-watch band (event_guard_m) the CG
+// must be before Adams takes over from BDF.
+constexpr double adams_clearance_m = 10.0;
+
 // Adds the counters CVODE keeps (and CVodeReInit zeroes) of `more` to `total`.
 void add_solver_counts(IntegratorStats& total, const IntegratorStats& more) {
   total.steps += more.steps;
@@ -133,11 +137,30 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
   y_ = make_serial_vector(n, context_.get());
   N_VConst(0.0, y_.get());
 
-  const bool adams = params_.integrator.method == IntegrationMethod::adams;
-  adams_ = adams;
-  cvode_ =
-      CvodeMemory(check_ptr(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context_.get()), "CVodeCreate"));
-  void* mem = cvode_.get();
+  const IntegrationMethod method = params_.integrator.method;
+  adams_ = method != IntegrationMethod::bdf;  // automatic starts in the air; see advance_to
+  cvode_ = make_integrator(adams_);
+  if (method == IntegrationMethod::automatic) other_cvode_ = make_integrator(!adams_);
+  n_roots_ = 1 + static_cast<int>(forces_ != nullptr ? forces_->root_count() : 0);
+  roots_found_.assign(static_cast<std::size_t>(n_roots_), 0);
+  roots_at_start_.assign(roots_found_.size(), 0.0);
+  roots_at_end_.assign(roots_found_.size(), 0.0);
+  frame_start_y_.assign(static_cast<std::size_t>(n), 0.0);
+  // Roots start unwatched; the first frame decides (watch_roots restarts when it starts).
+  check(CVodeRootInit(cvode_.get(), 0, nullptr), "CVodeRootInit");
+  if (other_cvode_.get() != nullptr)
+    check(CVodeRootInit(other_cvode_.get(), 0, nullptr), "CVodeRootInit");
+
+  set_initial_condition(initial, 0.0);
+}
+
+Simulation::~Simulation() = default;
+
+CvodeMemory Simulation::make_integrator(bool adams) {
+  const auto n = static_cast<sunindextype>(rigid_body_state_size + n_model_);
+  CvodeMemory cvode(
+      check_ptr(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context_.get()), "CVodeCreate"));
+  void* mem = cvode.get();
   check(CVodeInit(mem, &Callbacks::rhs, 0.0, y_.get()), "CVodeInit");
   check(CVodeSStolerances(mem, params_.integrator.rtol, params_.integrator.atol),
         "CVodeSStolerances");
@@ -156,18 +179,21 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
     check(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
     check(CVodeSetJacEvalFrequency(mem, bdf_jacobian_steps), "CVodeSetJacEvalFrequency");
   }
-  n_roots_ = 1 + static_cast<int>(forces_ != nullptr ? forces_->root_count() : 0);
-  roots_found_.assign(static_cast<std::size_t>(n_roots_), 0);
-  roots_at_start_.assign(roots_found_.size(), 0.0);
-  roots_at_end_.assign(roots_found_.size(), 0.0);
-  frame_start_y_.assign(static_cast<std::size_t>(n), 0.0);
-  // Roots start unwatched; the first frame decides (watch_roots restarts when it starts).
-  check(CVodeRootInit(mem, 0, nullptr), "CVodeRootInit");
-
-  set_initial_condition(initial, 0.0);
+  return cvode;
 }
 
-Simulation::~Simulation() = default;
+void Simulation::use_method(bool adams) {
+  if (adams == adams_ || other_cvode_.get() == nullptr) return;
+  add_solver_counts(before_reinit_, solver_counts());
+  std::swap(cvode_, other_cvode_);
+  adams_ = adams;
+  // The idle solver's root set-up may be stale; then it starts afresh from here.
+  check(CVodeRootInit(cvode_.get(), roots_watched_ ? n_roots_ : 0,
+                      roots_watched_ ? &Callbacks::roots : nullptr),
+        "CVodeRootInit");
+  check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
+  ++method_switches_;
+}
 
 RigidBodyState rigid_body_state_from(const AircraftParams& params,
                                      const InitialCondition& initial) {
@@ -374,7 +400,15 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls, ControlHo
     root_values(t_, y, roots_at_start_);
   }
   roots_at_end_valid_ = false;
-  watch_roots(roots_at_start_[0] < event_guard_m(body_.v_b_mps.norm(), t_s - t_));
+  const double guard_m = event_guard_m(body_.v_b_mps.norm(), t_s - t_);
+  // Automatic method: BDF inside the band where the roots are watched, Adams once clear
+  // of it by a margin, so a flight along the band's edge does not switch at every frame.
+  if (roots_at_start_[0] < guard_m) {
+    use_method(false);
+  } else if (roots_at_start_[0] > guard_m + adams_clearance_m) {
+    use_method(true);
+  }
+  watch_roots(roots_at_start_[0] < guard_m);
   // BDF: inputs that changed now will likely change at the next frame too (a ramp,
   // turbulence); ending this frame on a step lets the next one start without a restart.
   // Under a linear hold every frame ends on a step, for both methods: no step straddles the
@@ -431,6 +465,7 @@ IntegratorStats Simulation::stats() const {
   IntegratorStats s = solver_counts();
   add_solver_counts(s, before_reinit_);
   s.frames_repeated = frames_repeated_;
+  s.method_switches = method_switches_;
   s.reinits = reinits_;
   s.root_returns = root_returns_;
   return s;

@@ -11,7 +11,15 @@
 // with aerodynamic forces is not stiff and the tolerances are tight (1e-8), where the
 // high orders of Adams take long steps at one or two right-hand-side evaluations per
 // step and need no Jacobian. BDF with a dense Newton solver is there for stiff cases
-// (stiff landing-gear springs, fast actuators), chosen in the aircraft file.
+// (stiff landing-gear springs, fast actuators), chosen in the aircraft file. Automatic
+// (`method: auto`) keeps both: BDF while the CG is inside the band where the roots are
+// watched (event_guard_m, which holds every gear contact), Adams once it is
+// adams_clearance_m (10 m) above that band. The switch happens at a frame's start and
+// restarts the incoming method from the current state (IntegratorStats::method_switches).
+// Measured on the SportStar's roll in the air (bench_simulator): at each of the roll's
+// onsets both methods' error tests drop the order and the step, for 4 to 8 steps in each
+// of two frames, but an Adams step needs no Newton matrix: those frames cost 15 to 30 us
+// with Adams and 30 to 44 us with BDF.
 //
 // Discontinuities: under ControlHold::step the controls and the turbulence velocity are
 // constant over a frame and may jump between frames; an unchanged input keeps CVODE's
@@ -97,6 +105,7 @@ struct IntegratorStats {
   long reinits = 0;  // restarts at control changes, turbulence updates and events
   long root_returns = 0;
   long frames_repeated = 0;  // integrated again because an unwatched root changed sign
+  long method_switches = 0;  // IntegrationMethod::automatic: Adams to BDF or back
 };
 
 // While the CG is less than this height above the ground at the start of an interval of
@@ -157,6 +166,10 @@ class Simulation {
 
  private:
   void restart();
+  // A CVODE memory for Adams (fixed point) or BDF (dense Newton), with its solvers.
+  CvodeMemory make_integrator(bool adams);
+  // IntegrationMethod::automatic: continues with Adams or BDF from the current state.
+  void use_method(bool adams);
   // CVODE's own counters since the last restart (steps, right-hand sides, Jacobians,
   // setups, error-test failures).
   IntegratorStats solver_counts() const;
@@ -192,11 +205,12 @@ class Simulation {
   long reinits_ = 0;
   long root_returns_ = 0;
   long frames_repeated_ = 0;
+  long method_switches_ = 0;
   // CVODE's work counters up to the last CVodeReInit, which zeroes them.
   IntegratorStats before_reinit_;
   int n_roots_ = 0;
   bool roots_watched_ = false;
-  bool adams_ = true;
+  bool adams_ = true;                  // the method in use
   std::vector<double> frame_start_y_;  // for integrating a frame again
   std::vector<double> roots_at_start_;
   std::vector<double> roots_at_end_;
@@ -210,7 +224,8 @@ class Simulation {
   SunMatrix matrix_;
   SunLinearSolver linear_solver_;
   SunNonlinearSolver nonlinear_solver_;
-  CvodeMemory cvode_;
+  CvodeMemory cvode_;        // the method in use
+  CvodeMemory other_cvode_;  // IntegrationMethod::automatic: the other one, idle
 };
 
 }  // namespace aw::aircraft

@@ -70,7 +70,7 @@ mass:
 # the rotation-perception threshold (data/washout/classical.yaml) and the millimetres the
 # platform resolves. Against 1e-6 they save a quarter of the take-off's steps and half the
 # landing's (bench_simulator: 1901 against 2650, 3062 against 5265).
-integrator: {method: bdf, rtol: 1.0e-5, atol: 1.0e-4}
+integrator: {method: auto, rtol: 1.0e-5, atol: 1.0e-4}
 pilot_head_m: [-0.30, -0.30, -0.75]   # left seat, about at the CG, 0.75 m above it
 reference:
   wing_area_m2: 10.578

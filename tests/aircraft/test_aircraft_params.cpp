@@ -109,7 +109,7 @@ TEST_CASE("bad aircraft data fails naming the file, the line and the key") {
                           "temperature_offset_k: 5}")) ==
         "plane.yaml:3: atmosphere.temperature_offset_k: unknown key");
   CHECK(error_of(replaced("method: bdf", "method: rk4")) ==
-        "plane.yaml:13: integrator.method: must be 'adams' or 'bdf' (got 'rk4')");
+        "plane.yaml:13: integrator.method: must be 'adams', 'bdf' or 'auto' (got 'rk4')");
   CHECK(error_of(replaced("rtol: 1.0e-9", "rtol: 0.5"))
             .starts_with("plane.yaml:13: integrator.rtol: must lie in"));
   CHECK(error_of(replaced("pilot_head_m: [2, 0, 0]", "pilot_head_m: [2, 0]")) ==

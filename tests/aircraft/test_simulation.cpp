@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "aircraft/earth_frames.hpp"
 #include "aircraft/gravity.hpp"
@@ -75,6 +76,55 @@ TEST_CASE("flat Earth: a tumbling body falls along the closed-form parabola") {
     CHECK(sim.state().position.alt_m ==
           doctest::Approx(2000.0 - 10.0 * -10.0 - 0.5 * 9.80665 * 100.0));
   }
+}
+
+TEST_CASE("automatic method: BDF near the ground and Adams above it, on the same parabola") {
+  // Thrown up from 5 m at 40 m/s and caught at 8 s, before it lands: out of the band where
+  // the roots are watched (event_guard_m: about 22 m at this speed), up to 87 m and back.
+  InitialCondition ic;
+  ic.position = {0.5, 0.1, 5.0};
+  ic.attitude = {0.3, 0.2, 1.0};
+  ic.velocity_mps = {10.0, 0.0, -40.0};
+  ic.omega_b_radps = {0.5, -0.3, 0.8};
+  AircraftParams p = body(EarthModel::flat, asymmetric);
+  p.integrator.method = IntegrationMethod::automatic;
+  Simulation sim(p, nullptr, ic);
+  const ref::FreeFall fall{{0.0, 0.0, -5.0}, ic.velocity_mps, {0.0, 0.0, 9.80665}};
+  double worst_p = 0.0;
+  double worst_v = 0.0;
+  std::vector<double> switch_heights_m;
+  std::vector<long> setups_before;  // Newton matrix factorisations before a switching frame
+  std::vector<long> setups_after;   // and after it
+  for (int k = 1; k <= 320; ++k) {
+    const double height_m = sim.state().position.alt_m;
+    const IntegratorStats before = sim.stats();
+    const double t = k * frame_s;
+    sim.advance_to(t, {});
+    if (sim.stats().method_switches != before.method_switches) {
+      switch_heights_m.push_back(height_m);
+      setups_before.push_back(before.linear_solver_setups);
+      setups_after.push_back(sim.stats().linear_solver_setups);
+    }
+    const AircraftState s = sim.state();
+    worst_p = std::max(worst_p, (s.position_ned_m - fall.position(t)).norm());
+    worst_v = std::max(worst_v, (s.v_ned_mps - fall.velocity(t)).norm());
+  }
+  CHECK_FALSE(sim.ground_impact());
+  CHECK(worst_p < 1e-5);
+  CHECK(worst_v < 1e-6);
+  // BDF from the first frame at 5 m; Adams once 10 m clear of the band on the way up
+  // (21.7 m + 10 m at 34.5 m/s); BDF again on entering it on the way down (21.9 m at
+  // 37 m/s). A frame moves the body by less than 1 m.
+  REQUIRE(switch_heights_m.size() == 3);
+  CHECK(switch_heights_m[0] == doctest::Approx(5.0));
+  CHECK(switch_heights_m[1] > 31.5);
+  CHECK(switch_heights_m[1] < 33.0);
+  CHECK(switch_heights_m[2] > 20.5);
+  CHECK(switch_heights_m[2] < 22.0);
+  // Adams' frames factor no Newton matrix; BDF's do.
+  CHECK(setups_before[1] > 0);
+  CHECK(setups_before[2] == setups_after[1]);
+  CHECK(sim.stats().linear_solver_setups > setups_before[2]);
 }
 
 TEST_CASE("flat Earth: a body held up reads (0, 0, -g) and its head rides a spin exactly") {
@@ -480,8 +530,8 @@ TEST_CASE("an aircraft in turbulence gets rotational gusts and BDF flies it with
   // from the start, so every frame ends on a step and none restarts; the aerodynamics
   // receive (p_g, q_g, r_g) over its
   // wing. A wingless body in the same air gets none.
-  const Aircraft sportstar =
-      load_aircraft(std::string(AW_SOURCE_DIR) + "/data/aircraft/sportstar.yaml");
+  Aircraft sportstar = load_aircraft(std::string(AW_SOURCE_DIR) + "/data/aircraft/sportstar.yaml");
+  sportstar.params.integrator.method = IntegrationMethod::bdf;
   InitialCondition ic = at_height(300.0);
   ic.velocity_mps = {50.0, 0.0, 0.0};
   EnvironmentSettings env;
