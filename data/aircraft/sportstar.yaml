@@ -64,7 +64,8 @@ mass:
     iyy_kgm2: 613.0
     izz_kgm2: 1231.0
     ixz_kgm2: 0.0
-# The gear's springs and friction make the equations stiff on the ground: BDF with Newton.
+# The gear's springs and friction make the equations stiff on the ground: BDF with Newton
+# while the gear may reach it, Adams (no Newton matrix) in the air ('auto').
 # Tolerances for motion cueing: a step may err by 1e-5 of a state plus 1e-4 absolute, e.g.
 # 3e-4 m/s at 30 m/s and 1e-4 rad/s (0.006 deg/s) of body rate, against the 3 deg/s of
 # the rotation-perception threshold (data/washout/classical.yaml) and the millimetres the
@@ -81,7 +82,12 @@ reference:
 aerodynamics:
   force_axes: wind
   moment_axes: body
-  alpha_dot_time_constant_s: 0.02
+  # alpha-dot from a first-order filter of alpha. Its pole, -1/tau, is the equations'
+  # fastest: at 0.02 s (-50/s) it held Adams below one step a 25 ms frame (cruise: 1.55
+  # steps a frame; one at 0.03 s). Against the true alpha-dot (tau -> 0) the short period
+  # at 40 m/s (aeroworks trim --modes: wn 3.90 rad/s, zeta 0.726) moves by +1.3 % / +1.1 %
+  # at 0.02 s and +2.0 % / +1.7 % at 0.03 s, far inside this estimate's uncertainty.
+  alpha_dot_time_constant_s: 0.03
   coefficients:
     CD:
       - name: CD0

@@ -125,12 +125,15 @@ TEST_CASE("the SportStar's modes are eigenvalues of the integrator's own state e
     const double tolerance = std::string(name) == "phugoid" ? 0.05 : 0.01;
     CHECK(distance_to_nearest({m.real, m.imag}, full) < tolerance * m.wn_rad_s);
   }
-  // Among what the reduction eliminated is the alpha-dot filter, 1/tau = 50 rad/s moved a
-  // little by its coupling with alpha, and it too is an eigenvalue of the full system.
+  // Among what the reduction eliminated is the alpha-dot filter, at -1/tau moved a little
+  // (within 5 %) by its coupling with alpha, and it too is an eigenvalue of the full system.
+  const auto* airframe = dynamic_cast<const Airframe*>(aircraft.forces.get());
+  REQUIRE(airframe != nullptr);
+  const double filter_pole = -1.0 / airframe->params().aero.alpha_dot_time_constant_s;
   bool filter_found = false;
   for (const Mode& m : lm.force_model_modes) {
     CHECK(distance_to_nearest({m.real, m.imag}, full) < 0.01 * m.wn_rad_s);
-    filter_found = filter_found || std::abs(m.real + 50.0) < 2.5;
+    filter_found = filter_found || std::abs(m.real - filter_pole) < 0.05 * -filter_pole;
   }
   CHECK(filter_found);
 }
