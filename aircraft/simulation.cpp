@@ -1,8 +1,6 @@
 #include "aircraft/simulation.hpp"
 
 #include <cvode/cvode_ls.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
@@ -11,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "aircraft/dense_lu.hpp"
 #include "aircraft/earth_frames.hpp"
 
 namespace aw::aircraft {
@@ -173,9 +172,9 @@ CvodeMemory Simulation::make_integrator(bool adams) {
         check_ptr(SUNNonlinSol_FixedPoint(y_.get(), 0, context_.get()), "SUNNonlinSol_FixedPoint"));
     check(CVodeSetNonlinearSolver(mem, nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
   } else {
-    matrix_ = SunMatrix(check_ptr(SUNDenseMatrix(n, n, context_.get()), "SUNDenseMatrix"));
-    linear_solver_ = SunLinearSolver(
-        check_ptr(SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()), "SUNLinSol_Dense"));
+    // Contiguous copies and Eigen's LU: see dense_lu.hpp.
+    matrix_ = make_dense_matrix(n, context_.get());
+    linear_solver_ = make_dense_lu_solver(n, context_.get());
     check(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
     check(CVodeSetJacEvalFrequency(mem, bdf_jacobian_steps), "CVodeSetJacEvalFrequency");
   }

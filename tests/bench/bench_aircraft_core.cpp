@@ -8,14 +8,18 @@
 #include <benchmark/benchmark.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <random>
 #include <string>
 
 #include "aircraft/aircraft_params.hpp"
 #include "aircraft/cvode_handles.hpp"
+#include "aircraft/dense_lu.hpp"
 #include "aircraft/simulation.hpp"
 
 namespace {
@@ -166,8 +170,45 @@ void BM_CvodeAlone_TumblingBody(benchmark::State& bench) {
   bench.counters["x_real_time"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
 }
 
+// One Newton setup and solve of BDF, as CVLS does them, for the SportStar's 18 states:
+// M = saved J copied (SUNMatCopy), M = I - gamma M (SUNMatScaleAddI), LU (setup), then a
+// solve. Arg 0: SUNDIALS' dense matrix and solver; arg 1: dense_lu.hpp's.
+void BM_NewtonSetupDense(benchmark::State& bench) {
+  constexpr sunindextype n = 18;
+  const bool ours = bench.range(0) == 1;
+  const SunContext context = make_context();
+  SunMatrix saved;
+  SunMatrix m;
+  SunLinearSolver solver;
+  const SunVector x = make_serial_vector(n, context.get());
+  const SunVector b = make_serial_vector(n, context.get());
+  if (ours) {
+    saved = make_dense_matrix(n, context.get());
+    m = make_dense_matrix(n, context.get());
+    solver = make_dense_lu_solver(n, context.get());
+  } else {
+    saved = SunMatrix(SUNDenseMatrix(n, n, context.get()));
+    m = SunMatrix(SUNDenseMatrix(n, n, context.get()));
+    solver = SunLinearSolver(SUNLinSol_Dense(x.get(), m.get(), context.get()));
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (sunindextype j = 0; j < n; ++j) {
+    for (sunindextype i = 0; i < n; ++i) SM_ELEMENT_D(saved.get(), i, j) = 50.0 * u(rng);
+  }
+  N_VConst(1.0, b.get());
+  check(SUNLinSolInitialize(solver.get()), "SUNLinSolInitialize");
+  for (auto _ : bench) {
+    SUNMatCopy(saved.get(), m.get());
+    SUNMatScaleAddI(-0.01, m.get());
+    benchmark::DoNotOptimize(SUNLinSolSetup(solver.get(), m.get()));
+    benchmark::DoNotOptimize(SUNLinSolSolve(solver.get(), m.get(), x.get(), b.get(), 0.0));
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_NewtonSetupDense)->Arg(0)->Arg(1);
 BENCHMARK(BM_CvodeAlone_TumblingBody)->Arg(12)->Arg(6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TumblingRigidBody_FlatEarth)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TumblingRigidBody_Wgs84)->Unit(benchmark::kMillisecond);
