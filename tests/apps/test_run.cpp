@@ -134,7 +134,12 @@ TEST_CASE("cruise: a trimmed aircraft with no input holds its altitude and the p
   // leaves a ripple of about 0.01 m/s^2 in the specific force (the otolith threshold is
   // about 0.17 m/s^2), which moves the pose by thousandths of a degree: no servo target
   // may change by more than one Maestro count (a quarter microsecond, 0.025 deg here).
-  for (const char* c : {"plat_x_m", "plat_y_m", "plat_z_m", "plat_pitch_deg", "plat_roll_deg"}) {
+  for (const char* c : {"plat_x_m", "plat_y_m", "plat_z_m"}) {
+    CAPTURE(c);
+    const auto v = window(log, c, 20.0, 60.0);
+    CHECK(max_of(v) - min_of(v) < 1e-3);
+  }
+  for (const char* c : {"plat_pitch_deg", "plat_roll_deg"}) {
     CAPTURE(c);
     const auto v = window(log, c, 20.0, 60.0);
     CHECK(max_of(v) - min_of(v) < 1e-2);
