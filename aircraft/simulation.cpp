@@ -137,7 +137,9 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
   N_VConst(0.0, y_.get());
 
   const IntegrationMethod method = params_.integrator.method;
-  adams_ = method != IntegrationMethod::bdf;  // automatic starts in the air; see advance_to
+  // Automatic starts with BDF, which serves everywhere; the first frame away from the
+  // ground hands over to Adams (advance_to).
+  adams_ = method == IntegrationMethod::adams;
   cvode_ = make_integrator(adams_);
   if (method == IntegrationMethod::automatic) other_cvode_ = make_integrator(!adams_);
   n_roots_ = 1 + static_cast<int>(forces_ != nullptr ? forces_->root_count() : 0);

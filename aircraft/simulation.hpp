@@ -14,8 +14,9 @@
 // (stiff landing-gear springs, fast actuators), chosen in the aircraft file. Automatic
 // (`method: auto`) keeps both: BDF while the CG is inside the band where the roots are
 // watched (event_guard_m, which holds every gear contact), Adams once it is
-// adams_clearance_m (10 m) above that band. The switch happens at a frame's start and
-// restarts the incoming method from the current state (IntegratorStats::method_switches).
+// adams_clearance_m (10 m) above that band. It starts with BDF, which serves everywhere.
+// The switch happens at a frame's start and restarts the incoming method from the current
+// state (IntegratorStats::method_switches).
 // Measured on the SportStar's roll in the air (bench_simulator): at each of the roll's
 // onsets both methods' error tests drop the order and the step, for 4 to 8 steps in each
 // of two frames, but an Adams step needs no Newton matrix: those frames cost 15 to 30 us

@@ -489,7 +489,9 @@ int run(const RunOptions& o) {
   const auto stats = sim.integrator_stats();
   s["integrator"] = {{"steps", stats.steps},
                      {"rhs_evaluations", stats.rhs_evaluations},
-                     {"restarts", stats.reinits}};
+                     {"jacobian_evaluations", stats.jacobian_evaluations},
+                     {"restarts", stats.reinits},
+                     {"method_switches", stats.method_switches}};
   s["timing"] = {{"compute", timing_json(summarize(compute_s))},
                  {"wakeup_jitter", timing_json(summarize(pacer.wakeup_jitter_s()))},
                  {"overruns", pacer.overruns()},

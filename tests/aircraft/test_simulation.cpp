@@ -112,19 +112,19 @@ TEST_CASE("automatic method: BDF near the ground and Adams above it, on the same
   CHECK_FALSE(sim.ground_impact());
   CHECK(worst_p < 1e-5);
   CHECK(worst_v < 1e-6);
-  // BDF from the first frame at 5 m; Adams once 10 m clear of the band on the way up
-  // (21.7 m + 10 m at 34.5 m/s); BDF again on entering it on the way down (21.9 m at
-  // 37 m/s). A frame moves the body by less than 1 m.
-  REQUIRE(switch_heights_m.size() == 3);
-  CHECK(switch_heights_m[0] == doctest::Approx(5.0));
-  CHECK(switch_heights_m[1] > 31.5);
-  CHECK(switch_heights_m[1] < 33.0);
-  CHECK(switch_heights_m[2] > 20.5);
-  CHECK(switch_heights_m[2] < 22.0);
+  CHECK(sim.stats().method_switches == 2);
+  // BDF from the start; Adams once 10 m clear of the band on the way up (21.7 m + 10 m at
+  // 34.5 m/s); BDF again on entering it on the way down (21.9 m at 37 m/s). A frame moves
+  // the body by less than 1 m.
+  REQUIRE(switch_heights_m.size() == 2);
+  CHECK(switch_heights_m[0] > 31.5);
+  CHECK(switch_heights_m[0] < 33.0);
+  CHECK(switch_heights_m[1] > 20.5);
+  CHECK(switch_heights_m[1] < 22.0);
   // Adams' frames factor no Newton matrix; BDF's do.
-  CHECK(setups_before[1] > 0);
-  CHECK(setups_before[2] == setups_after[1]);
-  CHECK(sim.stats().linear_solver_setups > setups_before[2]);
+  CHECK(setups_before[0] > 0);
+  CHECK(setups_before[1] == setups_after[0]);
+  CHECK(sim.stats().linear_solver_setups > setups_before[1]);
 }
 
 TEST_CASE("flat Earth: a body held up reads (0, 0, -g) and its head rides a spin exactly") {

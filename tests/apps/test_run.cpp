@@ -79,6 +79,9 @@ TEST_CASE("take-off: a surge spike at brake release, a nose-up tilt while accele
   const auto s = summary(dir);
   CHECK(s["parked"] == true);
   CHECK(s["frames_limited"]["pose"] == 0);
+  // The SportStar's method is 'auto': BDF on the runway, Adams once the climb is clear of
+  // the gear's band, and no switch back.
+  CHECK(s["integrator"]["method_switches"] == 1);
   // Rotation and lift-off at the SportStar's speeds: it rotates at 45-50 KIAS (23.1-25.7
   // m/s) and lifts off at 50-60 KIAS, far below the 50 m/s of a wing that is never rotated.
   const std::size_t t = log.index("t_s"), v = log.index("airspeed_mps");
