@@ -148,9 +148,8 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
   roots_at_end_.assign(roots_found_.size(), 0.0);
   frame_start_y_.assign(static_cast<std::size_t>(n), 0.0);
   // Roots start unwatched; the first frame decides (watch_roots restarts when it starts).
+  // The idle method's memory gets its roots when it takes over (use_method).
   check(CVodeRootInit(cvode_.get(), 0, nullptr), "CVodeRootInit");
-  if (other_cvode_.get() != nullptr)
-    check(CVodeRootInit(other_cvode_.get(), 0, nullptr), "CVodeRootInit");
 
   set_initial_condition(initial, 0.0);
 }
@@ -188,7 +187,8 @@ void Simulation::use_method(bool adams) {
   add_solver_counts(before_reinit_, solver_counts());
   std::swap(cvode_, other_cvode_);
   adams_ = adams;
-  // The idle solver's root set-up may be stale; then it starts afresh from here.
+  // The incoming memory's roots are set up as the outgoing one's were; then it starts
+  // afresh from here.
   check(CVodeRootInit(cvode_.get(), roots_watched_ ? n_roots_ : 0,
                       roots_watched_ ? &Callbacks::roots : nullptr),
         "CVodeRootInit");

@@ -137,21 +137,22 @@ TEST_CASE("cruise: a trimmed aircraft with no input holds its altitude and the p
   // leaves a ripple of about 0.01 m/s^2 in the specific force (the otolith threshold is
   // about 0.17 m/s^2), which moves the pose by thousandths of a degree: no servo target
   // may change by more than one Maestro count (a quarter microsecond, 0.025 deg here).
+  const auto spread = [&](const char* c) {
+    const auto v = window(log, c, 20.0, 60.0);
+    return max_of(v) - min_of(v);
+  };
   for (const char* c : {"plat_x_m", "plat_y_m", "plat_z_m"}) {
     CAPTURE(c);
-    const auto v = window(log, c, 20.0, 60.0);
-    CHECK(max_of(v) - min_of(v) < 1e-3);
+    CHECK(spread(c) < 1e-3);
   }
   for (const char* c : {"plat_pitch_deg", "plat_roll_deg"}) {
     CAPTURE(c);
-    const auto v = window(log, c, 20.0, 60.0);
-    CHECK(max_of(v) - min_of(v) < 1e-2);
+    CHECK(spread(c) < 1e-2);
   }
   for (const char* c :
        {"target1_qus", "target2_qus", "target3_qus", "target4_qus", "target5_qus", "target6_qus"}) {
     CAPTURE(c);
-    const auto v = window(log, c, 20.0, 60.0);
-    CHECK(max_of(v) - min_of(v) <= 1.0);
+    CHECK(spread(c) <= 1.0);
   }
 }
 
