@@ -1,7 +1,8 @@
 // Cost of one force-model evaluation (one right-hand-side call's share of the aircraft's
 // forces): the C172P in cruise (wind-axis build-up with ground-effect tables, piston engine
 // and propeller, gear above the runway), the C172P rolling on its gear, and the F-16 in
-// level flight (2-D textbook tables, jet power lag). Run from the repository root.
+// level flight (2-D textbook tables, jet power lag); and a whole right-hand side of the
+// SportStar in the air and on its gear. Run from the repository root.
 //
 // BM_C172P_cruise_3600s flies the C172P for 3600 simulated seconds with outputs at 40 Hz
 // (advance_to, then state(), as the frame loop does) from a wings-level trim at 55 m/s,
@@ -9,6 +10,7 @@
 // right-hand-side evaluations per simulated second.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@
 
 #include "aircraft/airframe.hpp"
 #include "aircraft/atmosphere.hpp"
+#include "aircraft/equations_of_motion.hpp"
 #include "aircraft/simulation.hpp"
 #include "common/units.hpp"
 
@@ -79,6 +82,48 @@ void BM_F16_level(benchmark::State& state) {
   run(state, a, cruise(500.0 * aw::units::ft, 2.14 * aw::units::deg, 0.0), u);
 }
 BENCHMARK(BM_F16_level);
+
+// One whole right-hand side on the integrator's vector (state_derivative, as CVODE calls
+// it): WGS-84 position to geodetic and the local frame, air data, gravity and Earth rate,
+// the force model and the rigid-body equations. The SportStar at 40 m/s, 500 m up, and
+// rolling at 20 m/s with its three wheels pressed 3 cm into the runway.
+void right_hand_side(benchmark::State& state, double height_m, double speed_mps) {
+  const Aircraft a = load_aircraft("data/aircraft/sportstar.yaml");
+  const Airframe airframe = load("sportstar");
+  const auto& gear = *airframe.params().gear;
+  InitialCondition ic;
+  ic.position = {49.15 * aw::units::deg, 16.69 * aw::units::deg, 237.0};
+  ic.position.alt_m += height_m > 0.0
+                           ? height_m
+                           : gear.points.at(1).position_m.z() - airframe.params().cg_m.z() - 0.03;
+  ic.attitude.yaw_rad = 276.0 * aw::units::deg;
+  ic.velocity_axes = InitialCondition::VelocityAxes::body;
+  ic.velocity_mps = Eigen::Vector3d(speed_mps, 0.0, 0.5);
+  ic.omega_b_radps = Eigen::Vector3d(0.01, -0.005, 0.002);
+  EnvironmentSettings ground;
+  ground.ground_elevation_m = 237.0;
+  ControlInputs u;
+  u.throttle = 0.7;
+  const Simulation sim(a.params, a.forces, ic, ground, u);
+  std::vector<double> x(rigid_body_state_size + a.forces->state_size());
+  std::vector<double> xdot(x.size());
+  pack_state(sim.rigid_body_state(), x);
+  std::copy(sim.model_state().begin(), sim.model_state().end(), x.begin() + rigid_body_state_size);
+  for (auto _ : state) {
+    state_derivative(a.params, a.forces.get(), sim.environment(), 0.0, x, u, xdot);
+    benchmark::DoNotOptimize(xdot.data());
+  }
+  // Body-axis vertical acceleration: near g in the air, the tyres' push on the ground.
+  state.counters["w_dot_mps2"] = xdot[5];
+}
+void BM_SportStar_rhs_air(benchmark::State& state) {
+  right_hand_side(state, 500.0, 40.0);
+}
+BENCHMARK(BM_SportStar_rhs_air);
+void BM_SportStar_rhs_ground(benchmark::State& state) {
+  right_hand_side(state, 0.0, 20.0);
+}
+BENCHMARK(BM_SportStar_rhs_ground);
 
 // Trim of wings-level flight at speed v and altitude h (theta = alpha, zero sideslip):
 // Newton on (alpha, elevator, throttle, aileron, rudder) for zero X and Z force and zero
