@@ -7,10 +7,15 @@
 namespace aw::aircraft {
 
 Eigen::Matrix3d ned_to_ecef(double lat_rad, double lon_rad) {
-  const double sl = std::sin(lat_rad);
-  const double cl = std::cos(lat_rad);
-  const double so = std::sin(lon_rad);
-  const double co = std::cos(lon_rad);
+  return ned_to_ecef(
+      LocalVertical{std::sin(lat_rad), std::cos(lat_rad), std::sin(lon_rad), std::cos(lon_rad)});
+}
+
+Eigen::Matrix3d ned_to_ecef(const LocalVertical& vertical) {
+  const double sl = vertical.sin_lat;
+  const double cl = vertical.cos_lat;
+  const double so = vertical.sin_lon;
+  const double co = vertical.cos_lon;
   Eigen::Matrix3d r;
   r << -sl * co, -so, -cl * co,  //
       -sl * so, co, -cl * so,    //

@@ -13,10 +13,14 @@
 
 #include <Eigen/Core>
 
+#include "aircraft/geodetic.hpp"
+
 namespace aw::aircraft {
 
 // R_en: NED -> ECEF at a geodetic latitude and longitude.
 Eigen::Matrix3d ned_to_ecef(double lat_rad, double lon_rad);
+// The same from the latitude's and longitude's sines and cosines (ecef_to_geodetic).
+Eigen::Matrix3d ned_to_ecef(const LocalVertical& vertical);
 
 // R_ei: ECI -> ECEF at time t_s, with the ECI and ECEF x axes aligned at t = 0 plus
 // theta0_rad (the Greenwich angle at t = 0).

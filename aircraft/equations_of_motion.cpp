@@ -36,8 +36,9 @@ Kinematics kinematics(const AircraftParams& params, const Environment& env,
                         ((prime_vertical_radius_m(o.lat_rad) + o.alt_m) * std::cos(o.lat_rad));
     k.position.alt_m = o.alt_m - state.position_m.z();
   } else {
-    k.position = ecef_to_geodetic(state.position_m);
-    k.r_nb = ned_to_ecef(k.position.lat_rad, k.position.lon_rad).transpose() * k.r_eb;
+    LocalVertical vertical;
+    k.position = ecef_to_geodetic(state.position_m, vertical);
+    k.r_nb = ned_to_ecef(vertical).transpose() * k.r_eb;
   }
   return k;
 }

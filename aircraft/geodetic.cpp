@@ -27,6 +27,11 @@ Eigen::Vector3d geodetic_to_ecef(const Geodetic& position) {
 }
 
 Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m) {
+  LocalVertical unused;
+  return ecef_to_geodetic(p_ecef_m, unused);
+}
+
+Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertical) {
   // Vermeille (2002), eqs. (1)-(10) in its notation.
   constexpr double a2 = wgs84::a * wgs84::a;
   constexpr double e4 = wgs84::e2 * wgs84::e2;
@@ -46,13 +51,17 @@ Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m) {
   const double w = wgs84::e2 * (u + v - q) / (2.0 * v);
   const double k = std::sqrt(u + v + w * w) - w;
   const double d = k * rho / (k + wgs84::e2);
-  const double dz = std::hypot(d, z);
+  const double dz = std::sqrt(d * d + z * z);  // no overflow for any point near the Earth
 
   Geodetic out;
   // 2 atan2(z, d + sqrt(d^2 + z^2)) is the half-angle form: exact at the poles (d = 0).
   out.lat_rad = 2.0 * std::atan2(z, d + dz);
   out.lon_rad = std::atan2(y, x);
   out.alt_m = (k + wgs84::e2 - 1.0) / k * dz;
+  vertical.sin_lat = z / dz;
+  vertical.cos_lat = d / dz;
+  vertical.sin_lon = rho > 0.0 ? y / rho : 0.0;
+  vertical.cos_lon = rho > 0.0 ? x / rho : 1.0;
   return out;
 }
 

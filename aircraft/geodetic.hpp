@@ -21,8 +21,21 @@ struct Geodetic {
   double alt_m = 0.0;    // height above the ellipsoid
 };
 
+// The local NED frame's orientation at a point, as the sines and cosines of its geodetic
+// latitude and longitude.
+struct LocalVertical {
+  double sin_lat = 0.0;
+  double cos_lat = 1.0;
+  double sin_lon = 0.0;
+  double cos_lon = 1.0;
+};
+
 Eigen::Vector3d geodetic_to_ecef(const Geodetic& position);
 Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m);
+// The same, with the sines and cosines of the latitude and longitude, which the inverse
+// gives without trigonometry (lat = atan2(z, d), lon = atan2(y, x) in Vermeille's terms;
+// on the polar axis, lon = 0).
+Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertical);
 
 // Radii of curvature of the ellipsoid at a latitude: meridian (north-south) and prime
 // vertical (east-west), m (TR8350.2 eqs. 4-15, 4-16).

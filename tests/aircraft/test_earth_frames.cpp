@@ -29,6 +29,10 @@ TEST_CASE(
   // East is the direction of increasing longitude.
   const Eigen::Vector3d east = (geodetic_to_ecef({lat, lon + 1e-7, 0.0}) - p0).normalized();
   CHECK((east - r_en.col(1)).norm() < 1e-6);
+  // The same frame from the inverse's sines and cosines, at a point 3 km up.
+  LocalVertical v;
+  ecef_to_geodetic(geodetic_to_ecef({lat, lon, 3000.0}), v);
+  CHECK((ned_to_ecef(v) - r_en).norm() < 1e-14);
 }
 
 TEST_CASE("ECI -> ECEF turns once per sidereal day and keeps the polar axis") {

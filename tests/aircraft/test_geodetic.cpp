@@ -9,6 +9,7 @@
 using aw::aircraft::ecef_to_geodetic;
 using aw::aircraft::Geodetic;
 using aw::aircraft::geodetic_to_ecef;
+using aw::aircraft::LocalVertical;
 namespace wgs84 = aw::aircraft::wgs84;
 
 constexpr double pi = std::numbers::pi;
@@ -51,6 +52,34 @@ TEST_CASE("geodetic -> ECEF -> geodetic round trip is below 1 mm everywhere") {
     }
   }
   CHECK(worst_m < 1e-3);
+}
+
+TEST_CASE("the inverse's sines and cosines are those of the point's latitude and longitude") {
+  const double heights[] = {-11000.0, 0.0, 2000.0, 1000e3};
+  for (int i = -90; i <= 90; i += 5) {
+    for (int j = -180; j < 180; j += 15) {
+      for (const double h : heights) {
+        const Geodetic in{i * pi / 180.0, j * pi / 180.0, h};
+        LocalVertical v;
+        const Geodetic out = ecef_to_geodetic(geodetic_to_ecef(in), v);
+        CHECK(out.alt_m == doctest::Approx(ecef_to_geodetic(geodetic_to_ecef(in)).alt_m));
+        CHECK(v.sin_lat == doctest::Approx(std::sin(in.lat_rad)).epsilon(1e-12));
+        CHECK(v.cos_lat == doctest::Approx(std::cos(in.lat_rad)).epsilon(1e-12));
+        CHECK(std::hypot(v.sin_lat, v.cos_lat) == doctest::Approx(1.0).epsilon(1e-15));
+        CHECK(std::hypot(v.sin_lon, v.cos_lon) == doctest::Approx(1.0).epsilon(1e-15));
+        if (std::abs(i) != 90) {
+          CHECK(v.sin_lon == doctest::Approx(std::sin(in.lon_rad)).epsilon(1e-12));
+          CHECK(v.cos_lon == doctest::Approx(std::cos(in.lon_rad)).epsilon(1e-12));
+        }
+      }
+    }
+  }
+  // On the polar axis the longitude is 0 by convention.
+  LocalVertical pole;
+  ecef_to_geodetic({0.0, 0.0, -wgs84::b - 20.0}, pole);
+  CHECK(pole.sin_lat == doctest::Approx(-1.0).epsilon(1e-15));
+  CHECK(pole.sin_lon == 0.0);
+  CHECK(pole.cos_lon == 1.0);
 }
 
 TEST_CASE("an ECEF point on the polar axis is at the pole, with the right height") {
