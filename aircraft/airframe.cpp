@@ -29,7 +29,8 @@ double alpha_filter_weight(double airspeed_mps) {
 // a - b wrapped into (-pi, pi]: the filter tracks alpha across the +-180 deg seam (a
 // tailwind on the ground) without a jump of 2 pi.
 double angle_difference_rad(double a, double b) {
-  return std::remainder(a - b, 2.0 * std::numbers::pi);
+  const double d = a - b;
+  return std::abs(d) <= std::numbers::pi ? d : std::remainder(d, 2.0 * std::numbers::pi);
 }
 
 }  // namespace
@@ -196,7 +197,7 @@ AirframeOutputs Airframe::outputs(const FlightCondition& fc, const ControlInputs
     total.moment_b_nm += out.gear.moment_b_nm;
   }
   if (distance_state_) {
-    xdot[*distance_state_] = std::hypot(fc.v_ned_mps.x(), fc.v_ned_mps.y());
+    xdot[*distance_state_] = fc.v_ned_mps.head<2>().norm();
   }
   return out;
 }

@@ -34,6 +34,7 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
                        const Eigen::Vector3d& cg_m, double rolled_distance_m) {
   GearOutput out;
   const double rudder = std::isfinite(u.rudder) ? std::clamp(u.rudder, -1.0, 1.0) : 0.0;
+  const double tan_cornering = std::tan(p.cornering_slip_rad);
   for (const ContactPoint& c : p.points) {
     const Eigen::Vector3d r_b = c.position_m - cg_m;
     // contact_height_m in two parts: a point above the runway's highest bump is clear of
@@ -50,8 +51,8 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
     // rudder pedal does: positive rudder (trailing edge left) yaws left, so the wheel
     // turns left.
     const double steer = -rudder * c.max_steer_rad;
-    const Eigen::Vector3d heading_n =
-        fc.r_nb * Eigen::Vector3d(std::cos(steer), std::sin(steer), 0.0);
+    Eigen::Vector3d heading_n = fc.r_nb.col(0);
+    if (steer != 0.0) heading_n = fc.r_nb * Eigen::Vector3d(std::cos(steer), std::sin(steer), 0.0);
     Eigen::Vector3d along(heading_n.x(), heading_n.y(), 0.0);
     Eigen::Vector3d force_n(0.0, 0.0, -normal);
     const double along_norm = along.norm();
@@ -65,7 +66,8 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
       const double mu_roll = c.rolling_friction + brake * (c.braking_friction - c.rolling_friction);
       const double v_roll = v_n.dot(along);
       const double v_side = v_n.dot(across);
-      const double v_y = std::hypot(p.slip_speed_mps, v_roll * std::tan(p.cornering_slip_rad));
+      const double v_cornering = v_roll * tan_cornering;
+      const double v_y = std::sqrt(p.slip_speed_mps * p.slip_speed_mps + v_cornering * v_cornering);
       force_n += -mu_roll * normal * smooth_sign(v_roll / p.slip_speed_mps) * along -
                  c.side_friction * normal * smooth_sign(v_side / v_y) * across;
     }

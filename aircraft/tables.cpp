@@ -45,22 +45,47 @@ Table::Table(std::vector<TableAxis> axes, std::vector<double> values)
   }
 }
 
+namespace {
+
+// The cell of x on an axis: the index of its last breakpoint <= x, kept inside
+// [0, size - 2] so the end intervals serve for extrapolation, and x's fraction along it.
+struct Cell {
+  std::size_t lower = 0;
+  double t = 0.0;
+};
+
+Cell locate(const TableAxis& axis, double x) {
+  const std::vector<double>& b = axis.breakpoints;
+  const auto it = std::upper_bound(b.begin() + 1, b.end() - 1, x);
+  Cell c;
+  c.lower = static_cast<std::size_t>(it - b.begin()) - 1;
+  c.t = (x - b[c.lower]) / (b[c.lower + 1] - b[c.lower]);
+  if (axis.out_of_range == OutOfRange::clamp) c.t = std::clamp(c.t, 0.0, 1.0);
+  if (std::isnan(x)) c.t = 0.0;  // a NaN input reads the cell's lower corner, never UB
+  return c;
+}
+
+}  // namespace
+
 double Table::lookup(const double* x) const {
   const std::size_t n = axes_.size();
-  std::array<std::size_t, max_dimensions> lower{};
-  std::array<double, max_dimensions> t{};
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::vector<double>& b = axes_[k].breakpoints;
-    // Index of the cell: the last breakpoint <= x, kept inside [0, size - 2] so the end
-    // intervals serve for extrapolation.
-    const auto it = std::upper_bound(b.begin() + 1, b.end() - 1, x[k]);
-    const std::size_t i = static_cast<std::size_t>(it - b.begin()) - 1;
-    double tk = (x[k] - b[i]) / (b[i + 1] - b[i]);
-    if (axes_[k].out_of_range == OutOfRange::clamp) tk = std::clamp(tk, 0.0, 1.0);
-    if (std::isnan(x[k])) tk = 0.0;  // a NaN input reads the cell's lower corner, never UB
-    lower[k] = i;
-    t[k] = tk;
+  // One and two axes (nearly every table) in straight lines, with the general sum's
+  // weights and order.
+  if (n == 1) {
+    const Cell c = locate(axes_[0], x[0]);
+    const double* v = values_.data() + c.lower;
+    return (1.0 - c.t) * v[0] + c.t * v[1];
   }
+  if (n == 2) {
+    const Cell c0 = locate(axes_[0], x[0]);
+    const Cell c1 = locate(axes_[1], x[1]);
+    const double* v = values_.data() + c0.lower * stride_[0] + c1.lower;
+    const double* w = v + stride_[0];
+    return (1.0 - c0.t) * (1.0 - c1.t) * v[0] + c0.t * (1.0 - c1.t) * w[0] +
+           (1.0 - c0.t) * c1.t * v[1] + c0.t * c1.t * w[1];
+  }
+  std::array<Cell, max_dimensions> cells{};
+  for (std::size_t k = 0; k < n; ++k) cells[k] = locate(axes_[k], x[k]);
   double sum = 0.0;
   const std::size_t corners = std::size_t{1} << n;
   for (std::size_t c = 0; c < corners; ++c) {
@@ -68,8 +93,8 @@ double Table::lookup(const double* x) const {
     std::size_t index = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const bool upper = ((c >> k) & 1U) != 0U;
-      weight *= upper ? t[k] : 1.0 - t[k];
-      index += (lower[k] + (upper ? 1 : 0)) * stride_[k];
+      weight *= upper ? cells[k].t : 1.0 - cells[k].t;
+      index += (cells[k].lower + (upper ? 1 : 0)) * stride_[k];
     }
     sum += weight * values_[index];
   }
