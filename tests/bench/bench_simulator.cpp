@@ -7,8 +7,10 @@
 //
 // Counters: p50_us, p99_us, max_us (per-frame wall time over all frames of all
 // iterations; a loaded machine shows its preemptions in max_us), over_20us_pct (the share
-// of frames over 20 us), mean_us (mean wall time per frame), and per run the integrator's
-// steps, restarts and Jacobian evaluations.
+// of frames over 20 us), mean_us (mean wall time per frame), heavy_pct (the share of
+// frames whose integration took more than two steps or a Jacobian: what the integrator,
+// not the host, makes slow; it does not move with the load), and per run the
+// integrator's steps, restarts and Jacobian evaluations.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -41,6 +43,7 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
   long jacobians = 0;
   long setups = 0;
   long failures = 0;
+  long heavy = 0;
   for (auto _ : bench) {
     bench.PauseTiming();
     Simulator sim(setup);  // the initial trim is not part of a frame
@@ -52,10 +55,16 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
     for (double t = 0.0; t < sc.duration_s - 1e-9 && !sim.last().frozen; t += dt) {
       const aw::aircraft::ControlInputs controls = controls_at(sc, t);
       for (const Event& e : events_between(sc, t - dt, t)) sim.apply(e);
+      const aw::aircraft::IntegratorStats before = sim.integrator_stats();
       const auto start = std::chrono::steady_clock::now();
       benchmark::DoNotOptimize(sim.frame(controls));
       frame_s.push_back(
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      const aw::aircraft::IntegratorStats after = sim.integrator_stats();
+      if (after.steps - before.steps > 2 ||
+          after.jacobian_evaluations > before.jacobian_evaluations) {
+        ++heavy;
+      }
       ++frames;
     }
     restarts += sim.integrator_stats().reinits;
@@ -75,6 +84,8 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
                                     static_cast<double>(std::max<std::size_t>(frame_s.size(), 1));
   double total_s = 0.0;
   for (const double s : frame_s) total_s += s;
+  bench.counters["heavy_pct"] =
+      100.0 * static_cast<double>(heavy) / static_cast<double>(std::max(frames, 1L));
   bench.counters["mean_us"] = total_s / static_cast<double>(std::max(frames, 1L)) * 1e6;
   bench.counters["restarts_per_run"] = static_cast<double>(restarts) / runs;
   bench.counters["steps_per_run"] = static_cast<double>(steps) / runs;
