@@ -89,6 +89,16 @@ TEST_CASE("a 3-D table reproduces a trilinear function") {
 TEST_CASE("a NaN input gives a finite value, never a read outside the table") {
   const Table t = sampled_2d(OutOfRange::extrapolate);
   CHECK(std::isfinite(t(std::nan(""), 1.0)));
+  CHECK(std::isfinite(t(1.0, std::nan(""))));
+  // One and three axes take other paths through lookup.
+  const Table one({TableAxis{{0.0, 1.0, 3.0}, OutOfRange::extrapolate}}, {2.0, 4.0, -2.0});
+  const double v = one(std::nan(""));  // a cell's lower corner: one of the table's values
+  CHECK((v == 2.0 || v == 4.0 || v == -2.0));
+  const Table three(
+      {TableAxis{{0.0, 1.0}, OutOfRange::clamp}, TableAxis{{0.0, 1.0}, OutOfRange::clamp},
+       TableAxis{{0.0, 1.0}, OutOfRange::clamp}},
+      {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0});
+  CHECK(std::isfinite(three(0.5, std::nan(""), 0.5)));
 }
 
 TEST_CASE("bad breakpoints and shapes are rejected") {
