@@ -28,6 +28,12 @@ double monotonic_s() {
   return static_cast<double>(now_ns()) * 1e-9;
 }
 
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 TimingSummary summarize(std::vector<double> samples_s) {
   TimingSummary s;
   s.count = samples_s.size();

@@ -16,6 +16,9 @@ namespace aw::apps {
 
 // Monotonic time in seconds.
 double monotonic_s();
+// CPU time this process has used so far, all its threads, user and system, in seconds
+// (CLOCK_PROCESS_CPUTIME_ID).
+double process_cpu_s();
 
 // Summary of a series of durations (seconds): percentiles by nearest rank.
 struct TimingSummary {

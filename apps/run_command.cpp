@@ -297,6 +297,7 @@ int run(const RunOptions& o) {
   std::array<double, 6> lo{}, hi{};
   std::uint64_t frames = 0, serial_sent = 0, serial_dropped = 0;
   const double wall_start = monotonic_s();
+  const double cpu_start = process_cpu_s();
   double next_status = 0.0;
   aircraft::ControlInputs controls = controls_at(sc, 0.0);
   std::optional<ExternalCue> external;
@@ -455,6 +456,7 @@ int run(const RunOptions& o) {
   }
   log.flush();
   const double wall_s = monotonic_s() - wall_start;
+  const double cpu_s = process_cpu_s() - cpu_start;
   leave_realtime(scheduling);
   if (!o.quiet && terminal) fmt::print("\n");
 
@@ -498,6 +500,9 @@ int run(const RunOptions& o) {
                  {"fast", o.fast},
                  {"wall_s", wall_s},
                  {"real_time_factor", wall_s > 0.0 ? sim.last().t_s / wall_s : 0.0},
+                 // The frame loop's CPU time, all threads, and its share of one core.
+                 {"cpu_s", cpu_s},
+                 {"cpu_share", wall_s > 0.0 ? cpu_s / wall_s : 0.0},
                  {"scheduling",
                   {{"policy", scheduling.fifo ? "SCHED_FIFO" : "SCHED_OTHER"},
                    {"priority", scheduling.fifo ? scheduling.priority : 0},

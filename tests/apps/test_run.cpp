@@ -311,7 +311,12 @@ TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or 
   REQUIRE(waitpid(pid, &status, 0) == pid);
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
-  const auto sched = summary(dir)["timing"]["scheduling"];
+  const auto timing = summary(dir)["timing"];
+  // A 40 Hz loop whose frames compute in well under a millisecond sleeps nearly all the
+  // time: its CPU time is a small share of one core, though never zero.
+  CHECK(timing["cpu_s"].get<double>() > 0.0);
+  CHECK(timing["cpu_share"].get<double>() < 0.5);
+  const auto sched = timing["scheduling"];
   // What the run reports is what the kernel saw, either way.
   CHECK((policy == 1) == (sched["policy"] == "SCHED_FIFO"));
   CHECK((locked > 0) == sched["memory_locked"].get<bool>());
