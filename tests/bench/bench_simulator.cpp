@@ -5,6 +5,9 @@
 //
 //   ./build/release/tests/bench/bench_simulator
 //
+// Each scenario runs at its own rate (argument 0: 40 Hz) and at 500 Hz (argument 500),
+// where the same events are spread over 12.5 times as many frames.
+//
 // Counters: p50_us, p99_us, max_us (per-frame wall time over all frames of all
 // iterations; a loaded machine shows its preemptions in max_us), over_20us_pct (the share
 // of frames over 20 us), mean_us (mean wall time per frame), heavy_pct (the share of
@@ -33,8 +36,10 @@ double percentile(std::vector<double> v, double q) {
   return v[k];
 }
 
+// The benchmark's argument is the frame rate, Hz; 0 keeps the scenario's (40 Hz).
 void run_scenario(benchmark::State& bench, const std::string& file) {
-  const Scenario scenario = load_scenario(file);
+  Scenario scenario = load_scenario(file);
+  if (bench.range(0) > 0) scenario.rate_hz = static_cast<double>(bench.range(0));
   const RunSetup setup = load_run_setup(scenario);
   std::vector<double> frame_s;
   long frames = 0;
@@ -112,10 +117,10 @@ void BM_Frame_Vibrations(benchmark::State& bench) {
 
 }  // namespace
 
-BENCHMARK(BM_Frame_Takeoff)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Frame_Cruise)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Frame_Roll)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Frame_Landing)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Frame_Vibrations)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Takeoff)->Arg(0)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Cruise)->Arg(0)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Roll)->Arg(0)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Landing)->Arg(0)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Vibrations)->Arg(0)->Arg(500)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
