@@ -89,7 +89,7 @@ BENCHMARK(BM_F16_level);
 // rolling at 20 m/s with its three wheels pressed 3 cm into the runway.
 void right_hand_side(benchmark::State& state, double height_m, double speed_mps) {
   const Aircraft a = load_aircraft("data/aircraft/sportstar.yaml");
-  const Airframe airframe = load("sportstar");
+  const auto& airframe = dynamic_cast<const Airframe&>(*a.forces);  // the file's force model
   const auto& gear = *airframe.params().gear;
   InitialCondition ic;
   ic.position = {49.15 * aw::units::deg, 16.69 * aw::units::deg, 237.0};
