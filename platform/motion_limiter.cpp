@@ -13,6 +13,7 @@ MotionLimiterState initial_limiter_state(const Geometry& geometry) {
   MotionLimiterState s;
   s.pose = neutral_pose(geometry);
   s.positions = actuator_positions(geometry, inverse_kinematics(geometry, s.pose));
+  s.targets = s.positions;
   return s;
 }
 
@@ -26,6 +27,18 @@ LimitedCommand hold(const Geometry& geometry, MotionLimiterState& state) {
   c.positions = state.positions;
   c.velocities = state.velocities;
   return c;
+}
+
+// The highest speed from which an actuator that moves v dt a frame and slows by at most
+// a dt a frame still stops within a distance d. From v = u a dt it covers
+// D(u) = a dt^2 ((m + 1) u - m (m + 1) / 2), m = floor(u), before it stands still: D is
+// increasing and linear between integers, so it is inverted exactly. As dt -> 0 it tends
+// to the continuous sqrt(2 a d), which would overshoot by up to a dt^2 / 8.
+double stopping_speed(double a, double dt, double d) {
+  const double step = a * dt * dt;
+  const double n = d / step;  // the distance in steps
+  const double m = std::floor(0.5 * (std::sqrt(1.0 + 8.0 * n) - 1.0));
+  return a * dt * (n + 0.5 * m * (m + 1.0)) / (m + 1.0);
 }
 
 // The pose's own IK, kept in ik, gives the commanded actuators (FK found the intended
@@ -71,9 +84,17 @@ LimitedCommand limit_motion(const Geometry& geometry, const ActuatorLimits& limi
   for (std::size_t i = 0; i < kLegs; ++i) {
     const double error = target[i] - state.positions[i];
     const double wanted = error / dt;
-    const double stop_speed = std::sqrt(2.0 * limits.max_acceleration[i] * std::abs(error));
-    const double cap = std::min(limits.max_speed[i], stop_speed);
-    double vi = std::clamp(wanted, -cap, cap);
+    // The stopping bound holds the speed relative to the target, which moves on at its
+    // last frame's speed: closing in faster than the stopping speed could not stop on it.
+    // Tracking a moving target closes in at zero relative speed, so the bound leaves it
+    // alone at any frame rate; on a target at rest it is the plain stopping bound.
+    const double target_speed = (target[i] - state.targets[i]) / dt;
+    double closing = wanted - target_speed;
+    if (closing * error > 0.0) {
+      const double stop_speed = stopping_speed(limits.max_acceleration[i], dt, std::abs(error));
+      closing = std::clamp(closing, -stop_speed, stop_speed);
+    }
+    double vi = std::clamp(target_speed + closing, -limits.max_speed[i], limits.max_speed[i]);
     const double dv = limits.max_acceleration[i] * dt;
     vi = std::clamp(vi, state.velocities[i] - dv, state.velocities[i] + dv);
     vi = std::clamp(vi, -limits.max_speed[i], limits.max_speed[i]);
@@ -84,6 +105,7 @@ LimitedCommand limit_motion(const Geometry& geometry, const ActuatorLimits& limi
     // Reaching the target exactly is the unlimited case; anything else was limited.
     if (std::abs(qi - target[i]) > 1e-12) rate_limited = true;
   }
+  state.targets = target;
 
   // 3. The pose that the limited actuators produce.
   LimitedCommand c;

@@ -6,8 +6,11 @@
 //     keep the last pose;
 //  2. rate limiting, per actuator (leg length or servo angle q, like a Maestro channel's
 //     speed and acceleration settings): the velocity towards the target is capped at
-//     max_speed and at sqrt(2 a |q_target - q|) so the actuator can stop on the target,
-//     then may change by at most max_acceleration * dt from the last frame's velocity;
+//     max_speed, and its part beyond the target's own speed (the target's change since the
+//     last frame, / dt) at the stopping speed, the highest from which the actuator braking
+//     by a dt a frame still stops within |q_target - q| (about sqrt(2 a |q_target - q|)):
+//     it stops on a target without limiting one it merely follows, at any frame rate; the
+//     velocity then may change by at most max_acceleration * dt from the last frame's;
 //     positions are finally clamped into the limits, which only ever reduces a step;
 //  3. when rate limiting changed anything the commanded pose is recovered by forward
 //     kinematics from the last pose; if that fails, is not feasible, or its own IK does
@@ -34,6 +37,7 @@ struct MotionLimiterState {
   Pose pose;            // last commanded pose (feasible)
   PerLeg positions{};   // last commanded leg lengths (m) or arm angles (rad)
   PerLeg velocities{};  // per second
+  PerLeg targets{};     // last frame's targets (the request's actuators, after step 1)
   double time_s = 0.0;  // sum of the accepted frame steps
   double out_of_range_until_s = -1.0;
   std::int64_t frames = 0;

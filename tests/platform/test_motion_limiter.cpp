@@ -169,20 +169,57 @@ TEST_CASE("OUT OF RANGE is raised by a pulled-back request and held for 3 s") {
   CHECK(state.frames == 201);
 }
 
-TEST_CASE("a feasible slow request is followed exactly, with no limiting counted") {
-  const Geometry& g = testing::full_size();
-  const ActuatorLimits lim = actuator_limits(g);
-  MotionLimiterState state = initial_limiter_state(g);
-  const double dt = 0.025;
-  for (int k = 0; k < 400; ++k) {
-    const double t = k * dt;
-    // 0.05 m, 0.2 Hz surge: peak speed 0.063 m/s, acceleration 0.08 m/s^2.
-    const Pose request = pose_from_neutral(
-        g, Eigen::Vector3d(0.05 * std::sin(2 * 3.141592653589793 * 0.2 * t), 0, 0), 0, 0, 0);
-    const LimitedCommand c = limit_motion(g, lim, state, request, dt);
-    CHECK((c.pose.p_w_m - request.p_w_m).norm() < 1e-12);
+TEST_CASE("a feasible slow request is followed exactly at any frame rate, with no limiting") {
+  // The stopping bound keeps an actuator able to stop on its target. A target that moves
+  // on smoothly is followed: its motion per frame is not a gap to stop in, whatever the
+  // rate (40 Hz to the loop's 1000 Hz).
+  constexpr double kPi = 3.141592653589793;
+  for (const Geometry* g : {&testing::full_size(), &testing::model()}) {
+    const ActuatorLimits lim = actuator_limits(*g);
+    for (double rate_hz : {40.0, 200.0, 1000.0}) {
+      CAPTURE(rate_hz);
+      MotionLimiterState state = initial_limiter_state(*g);
+      const double dt = 1.0 / rate_hz;
+      double worst = 0.0;
+      for (int k = 0; k * dt < 10.0; ++k) {
+        // From rest: 1 - cos, 0.2 Hz. Surge of 2 cm (peak 0.013 m/s, 0.016 m/s^2) and
+        // roll of 2 deg (peak 1.3 deg/s): slow against either platform's actuators.
+        const double s = 1.0 - std::cos(2 * kPi * 0.2 * k * dt);
+        const Pose request =
+            pose_from_neutral(*g, Eigen::Vector3d(0.01 * s, 0, 0), 1.0 * deg * s, 0, 0);
+        const LimitedCommand c = limit_motion(*g, lim, state, request, dt);
+        worst = std::max(worst, (c.pose.p_w_m - request.p_w_m).norm() +
+                                    std::abs(c.pose.roll_rad - request.roll_rad));
+      }
+      CHECK(worst < 1e-12);
+      CHECK(state.limited_frames == 0);
+      CHECK(state.rate_limited_frames == 0);
+    }
   }
-  // The first frame starts from rest, the rest follow the sine without limiting.
-  CHECK(state.limited_frames == 0);
-  CHECK(state.rate_limited_frames == 0);
+}
+
+TEST_CASE("a small step is reached without overshoot at any frame rate") {
+  // A step the accelerations cannot take in one frame: the actuators speed up, then
+  // brake onto the target and stay there.
+  const Geometry& g = testing::model();
+  const ActuatorLimits lim = actuator_limits(g);
+  for (double rate_hz : {40.0, 200.0, 1000.0}) {
+    CAPTURE(rate_hz);
+    const double dt = 1.0 / rate_hz;
+    MotionLimiterState state = initial_limiter_state(g);
+    Pose target = neutral_pose(g);
+    target.pitch_rad = 1.5 * deg;
+    const PerLeg start = state.positions;
+    const PerLeg goal = actuator_positions(g, inverse_kinematics(g, target));
+    int overshoots = 0;
+    for (int k = 0; k * dt < 2.0; ++k) {
+      limit_motion(g, lim, state, target, dt);
+      for (std::size_t i = 0; i < kLegs; ++i) {
+        // Past the goal, seen from the start, by more than rounding.
+        if ((state.positions[i] - goal[i]) * (goal[i] - start[i]) > 1e-15) ++overshoots;
+      }
+    }
+    CHECK(overshoots == 0);
+    for (std::size_t i = 0; i < kLegs; ++i) CHECK(state.positions[i] == doctest::Approx(goal[i]));
+  }
 }
