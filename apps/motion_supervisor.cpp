@@ -48,22 +48,30 @@ void MotionSupervisor::park() {
   if (state_ == MotionState::parked || state_ == MotionState::parking) return;
   begin_transition(MotionState::parking, park_pose_, timing_.park_s);
   blend_into_cue_ = false;
+  pause_pending_ = false;
 }
 
 void MotionSupervisor::pause() {
   if (state_ == MotionState::running) state_ = MotionState::paused;
+  // Rising to a frozen cue is already a hold at its end: the pause takes over there.
+  if (state_ == MotionState::engaging) pause_pending_ = true;
 }
 
 void MotionSupervisor::resume() {
   // The washout was frozen with the aircraft, so its cue equals the held pose: following
   // it again is continuous.
   if (state_ == MotionState::paused) state_ = MotionState::running;
+  pause_pending_ = false;
 }
 
 void MotionSupervisor::input_lost() {
-  if (state_ == MotionState::running || state_ == MotionState::paused) {
+  // Engaging follows the cue as well (the first rise, or the blend back after an input
+  // returned): a loss then washes out from wherever the blend has reached.
+  if (state_ == MotionState::running || state_ == MotionState::paused ||
+      state_ == MotionState::engaging) {
     begin_transition(MotionState::washing_out, platform::Pose{}, timing_.washout_s);
     blend_into_cue_ = false;
+    pause_pending_ = false;
   }
 }
 
@@ -87,7 +95,10 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
       const double s = smooth_step(elapsed_s_ / duration_s_);
       last_ = platform::interpolate(from_, blend_into_cue_ ? cue : to_, s);
       if (elapsed_s_ >= duration_s_) {
-        if (state_ == MotionState::engaging) state_ = MotionState::running;
+        if (state_ == MotionState::engaging) {
+          state_ = pause_pending_ ? MotionState::paused : MotionState::running;
+          pause_pending_ = false;
+        }
         if (state_ == MotionState::parking) state_ = MotionState::parked;
         // washing_out stays at neutral until the input returns or the run parks.
         if (state_ == MotionState::washing_out) {

@@ -2,7 +2,8 @@
 // simulator (issue "aeroworks run", item 6; thesis 8.5.5 for PAUSE).
 //
 //   parked --engage--> engaging --(done)--> running <--pause/resume--> paused
-//   running --input lost for hold_s--> washing out (to neutral, stays there)
+//   running, paused or engaging --input lost for hold_s--> washing out (to neutral, stays)
+//   a pause while engaging completes the rise (to the frozen cue), then holds: paused
 //   any --park (SIGINT, SIGTERM, fault, end of run)--> parking --(done)--> parked
 //
 // Transitions between poses follow a smooth-step s(u) = 3u^2 - 2u^3 (zero velocity at
@@ -34,7 +35,7 @@ class MotionSupervisor {
 
   void engage();          // from parked: rise to neutral, then follow the cue
   void park();            // from any state: go to the park pose
-  void pause();           // hold the current pose (running only)
+  void pause();           // hold the current pose (running; engaging: once risen)
   void resume();          // continue from the held pose without a jump
   void input_lost();      // the cue source is gone: wash out to neutral
   void input_restored();  // back to following the cue
@@ -55,6 +56,7 @@ class MotionSupervisor {
   platform::Pose from_, to_;
   double elapsed_s_ = 0.0, duration_s_ = 0.0;
   bool blend_into_cue_ = false;  // engaging / resuming: the target is the moving cue
+  bool pause_pending_ = false;   // paused while engaging
 };
 
 }  // namespace aw::apps

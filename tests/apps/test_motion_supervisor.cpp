@@ -73,3 +73,42 @@ TEST_CASE("a lost input washes out to neutral and stays, and park ends parked") 
   CHECK(m.parked());
   CHECK(distance(p, lowered()) < 1e-12);
 }
+
+TEST_CASE("an input lost while engaging washes out from the blend, whichever engage it is") {
+  MotionSupervisor m(lowered(), {1.0, 1.0, 0.5});
+  Pose cue;
+  cue.roll_rad = 0.05;
+  const auto lose_midway = [&] {
+    for (int i = 0; i < 20; ++i) m.step(cue, 0.025);  // half of the 1 s blend
+    REQUIRE(m.state() == MotionState::engaging);
+    m.input_lost();
+    CHECK(m.state() == MotionState::washing_out);
+    Pose p;
+    for (int i = 0; i < 40; ++i) p = m.step(cue, 0.025);  // the cue stays where it was
+    CHECK(m.state() == MotionState::washing_out);
+    CHECK(distance(p, Pose{}) < 1e-12);  // neutral, not the cue
+  };
+  m.engage();  // the first rise from park
+  lose_midway();
+  m.input_restored();  // the blend back into the cue
+  lose_midway();
+}
+
+TEST_CASE("a pause while engaging completes the rise, then holds until resumed") {
+  MotionSupervisor m(lowered(), {1.0, 1.0, 0.5});
+  Pose cue;
+  cue.pitch_rad = 0.04;
+  m.engage();
+  for (int i = 0; i < 10; ++i) m.step(cue, 0.025);
+  m.pause();  // the simulator freezes the washout: the cue no longer moves
+  Pose p;
+  for (int i = 0; i < 40; ++i) p = m.step(cue, 0.025);
+  CHECK(m.state() == MotionState::paused);
+  CHECK(distance(p, cue) < 1e-12);
+  Pose moved = cue;
+  moved.pitch_rad = 0.2;
+  CHECK(m.step(moved, 0.025).pitch_rad == doctest::Approx(0.04));  // held
+  m.resume();
+  CHECK(m.state() == MotionState::running);
+  CHECK(m.step(moved, 0.025).pitch_rad == doctest::Approx(0.2));
+}
