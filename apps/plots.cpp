@@ -1,10 +1,14 @@
 #include "apps/plots.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <utility>
@@ -45,6 +49,18 @@ struct Datablock {
     return 0;
   }
 };
+
+// A path as a gnuplot string: single quotes, in which only a doubled quote is special.
+// A line break would end the command it stands in, so such a path is refused.
+std::string gnuplot_string(const std::filesystem::path& path) {
+  const std::string text = path.string();
+  if (text.find_first_of("\n\r") != std::string::npos) {
+    throw std::runtime_error("cannot plot into a path with a line break: " + text);
+  }
+  std::string quoted = "'";
+  for (const char c : text) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+  return quoted + "'";
+}
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> fields;
@@ -103,11 +119,11 @@ std::string gnuplot_script(const std::filesystem::path& csv, const std::filesyst
   auto out = std::back_inserter(s);
   fmt::format_to(out,
                  "# Drawn by aeroworks from {0} (the columns it plots are in $log below);\n"
-                 "# re-run with: gnuplot {1}/{2}.gp\n"
+                 "# re-run with: gnuplot {1}\n"
                  "set key top right font ',8' noautotitle\n"
                  "set grid\n"
-                 "set xlabel '{3}'\n",
-                 csv.string(), dir.string(), stem, x.label);
+                 "set xlabel '{2}'\n",
+                 gnuplot_string(csv), gnuplot_string(dir / (stem + ".gp")), x.label);
   s += data.text;
   std::string body;
   auto b = std::back_inserter(body);
@@ -122,9 +138,9 @@ std::string gnuplot_script(const std::filesystem::path& csv, const std::filesyst
   for (const char* terminal :
        {"pngcairo noenhanced size 1600,{} font ',9'", "svg noenhanced size 1600,{} font ',9'"}) {
     const bool png = terminal[0] == 'p';
-    fmt::format_to(out, "set terminal {}\nset output '{}/{}.{}'\n",
-                   fmt::format(fmt::runtime(terminal), 360 * rows), dir.string(), stem,
-                   png ? "png" : "svg");
+    fmt::format_to(out, "set terminal {}\nset output {}\n",
+                   fmt::format(fmt::runtime(terminal), 360 * rows),
+                   gnuplot_string(dir / (stem + (png ? ".png" : ".svg"))));
     fmt::format_to(out, "set multiplot layout {},{}\n{}unset multiplot\n", rows, columns, body);
   }
   return s;
@@ -147,12 +163,33 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
       return false;
     }
   }
-  const std::string command =
-      "gnuplot '" + script.string() + "' 2>'" + (dir / (stem + ".gnuplot.log")).string() + "'";
-  const int rc = std::system(command.c_str());
-  if (rc != 0) {
-    error = fmt::format("gnuplot failed (exit {}); see {}", WEXITSTATUS(rc),
-                        (dir / (stem + ".gnuplot.log")).string());
+  // gnuplot is started directly, with no shell: the paths are arguments, never a command.
+  const std::string log = (dir / (stem + ".gnuplot.log")).string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string program = "gnuplot", script_arg = script.string();
+  char* argv[] = {program.data(), script_arg.data(), nullptr};
+  pid_t pid = -1;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) {
+    error = spawned == ENOENT ? std::string("gnuplot not found (Debian package gnuplot)")
+                              : fmt::format("cannot start gnuplot: {}", std::strerror(spawned));
+    return false;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      error = fmt::format("gnuplot: {}", std::strerror(errno));
+      return false;
+    }
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    error = WIFEXITED(status)
+                ? fmt::format("gnuplot failed (exit {}); see {}", WEXITSTATUS(status), log)
+                : fmt::format("gnuplot ended by signal {}; see {}", WTERMSIG(status), log);
     return false;
   }
   std::filesystem::remove(dir / (stem + ".gnuplot.log"));
