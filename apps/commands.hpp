@@ -5,8 +5,23 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace aw::apps {
+
+// A number within [lo, hi]. CLI::Range lets "nan" through, since every comparison with NaN
+// is false; this check does not.
+inline CLI::Validator finite_range(double lo, double hi) {
+  const std::string range =
+      "[" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) {
+        double v = 0.0;
+        if (CLI::detail::lexical_cast(text, v) && v >= lo && v <= hi) return std::string();
+        return "Value " + text + " not a number in " + range;
+      },
+      "NUMBER in " + range);
+}
 
 void register_run_command(CLI::App& app, int& exit_code);   // run_command.cpp
 void register_trim_command(CLI::App& app, int& exit_code);  // trim_command.cpp

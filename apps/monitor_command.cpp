@@ -232,7 +232,7 @@ void register_monitor_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--duration", options->duration_text,
                   "stop after this long (seconds, or with a suffix: 500ms, 2min)");
   cmd->add_option("--rate", options->line_rate_hz, "lines per second")
-      ->check(CLI::Range(0.1, 100.0));
+      ->check(finite_range(0.1, 100.0));
   cmd->add_option("--secure-dir", options->secure_dir,
                   "join the secured domain with the certificates of scripts/make-dds-security "
                   "in this directory");

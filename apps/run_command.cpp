@@ -186,6 +186,27 @@ struct RunningSpread {
   }
 };
 
+// The terminal's two streams, which a reader that goes away (a closed pipe or terminal)
+// must not stop the run through: the first write that fails silences its stream for the
+// rest of the run, and the platform goes on to park as it would have.
+class Console {
+ public:
+  template <class... Args>
+  void out(fmt::format_string<Args...> format, Args&&... args) {
+    write(stdout, out_ok_, fmt::format(format, std::forward<Args>(args)...));
+  }
+  template <class... Args>
+  void err(fmt::format_string<Args...> format, Args&&... args) {
+    write(stderr, err_ok_, fmt::format(format, std::forward<Args>(args)...));
+  }
+
+ private:
+  static void write(std::FILE* f, bool& ok, const std::string& text) {
+    if (ok) ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  }
+  bool out_ok_ = true, err_ok_ = true;
+};
+
 int run(const RunOptions& o) {
   Scenario scenario = load_scenario(o.scenario);
   if (!o.aircraft.empty()) scenario.aircraft = o.aircraft;
@@ -271,13 +292,16 @@ int run(const RunOptions& o) {
   }
 
   install_stop_handlers();
+  Console console;
   RealtimeScheduling scheduling;
   if (o.realtime && !o.fast) {
     scheduling = enable_realtime(o.rt_priority);
     if (!scheduling.problem.empty()) {
-      fmt::print(stderr, "aeroworks run: --realtime: {}; the rest is in force\n",
-                 scheduling.problem);
+      console.err("aeroworks run: --realtime: {}; the rest is in force\n", scheduling.problem);
     }
+  } else if (o.realtime) {
+    scheduling.problem = "not applied: --fast runs no real-time frame loop";
+    console.err("aeroworks run: --realtime {}\n", scheduling.problem);
   }
   FramePacer pacer(sc.rate_hz);
   pacer.set_fast(o.fast);
@@ -292,6 +316,10 @@ int run(const RunOptions& o) {
   std::vector<comms::maestro::Target> targets;  // reused: no allocation in the frame loop
   targets.reserve(6);
   std::string stop_reason = "end of scenario";
+  std::string log_error;  // the log's first failed write; no row is written after it
+  // As if connected before the first frame, so that a port that could not be opened is said.
+  comms::LinkState serial_state = comms::LinkState::connected;
+  nlohmann::json serial_events = nlohmann::json::array();
   bool parking = false;
   double max_speed = 0.0;
   std::array<double, 6> lo{}, hi{};
@@ -317,14 +345,16 @@ int run(const RunOptions& o) {
   // A lost or returning source, a change of source: in summary.json and on stderr.
   const auto note = [&](double t_s, const std::string& text) {
     input_events.push_back({{"t_s", t_s}, {"event", text}});
-    fmt::print(stderr, "{}aeroworks run: t {:.2f} s: {}\n", terminal ? "\r\x1b[K" : "", t_s, text);
+    console.err("{}aeroworks run: t {:.2f} s: {}\n", terminal ? "\r\x1b[K" : "", t_s, text);
   };
 
   for (double t = 0.0;; t += dt) {
-    if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen)) {
-      stop_reason = stop_requested()    ? "stopped by signal"
-                    : sim.last().frozen ? sim.last().fault
-                                        : stop_reason;
+    if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen ||
+                     !log_error.empty())) {
+      stop_reason = stop_requested()     ? "stopped by signal"
+                    : sim.last().frozen  ? sim.last().fault
+                    : !log_error.empty() ? "log write failed"
+                                         : stop_reason;
       sim.pause();  // the aircraft stops; the platform parks smoothly from where it is
       sim.park();
       parking = true;
@@ -398,6 +428,17 @@ int run(const RunOptions& o) {
     const FrameOutput& f = sim.frame(controls, external);
     if (maestro) {
       maestro->service();
+      // A serial link that fails, is lost or comes back: said on stderr with its reason.
+      if (port->state() != serial_state) {
+        serial_state = port->state();
+        const std::string text =
+            serial_state == comms::LinkState::connected
+                ? fmt::format("serial {}: connected", o.serial)
+                : fmt::format("serial {}: {}; retrying", o.serial,
+                              port->last_error().empty() ? "not connected" : port->last_error());
+        serial_events.push_back({{"t_s", f.t_s}, {"event", text}});
+        console.err("{}aeroworks run: t {:.2f} s: {}\n", terminal ? "\r\x1b[K" : "", f.t_s, text);
+      }
       targets.clear();
       for (const std::uint16_t q : f.maestro_targets) {
         if (const auto target = comms::maestro::Target::try_pulse_us(q / 4.0))
@@ -424,7 +465,16 @@ int run(const RunOptions& o) {
     run_log_row(f, row);
     row.push_back(static_cast<double>(source));
     row.push_back(static_cast<double>(health));
-    log.row(row);
+    // A log that cannot be written (a full disk) ends the run, as a fault does: the
+    // platform parks, and the run fails naming the file.
+    if (log_error.empty()) {
+      try {
+        log.row(row);
+      } catch (const std::runtime_error& e) {
+        log_error = e.what();
+        if (!parking) note(f.t_s, fmt::format("{}: parking", log_error));
+      }
+    }
     for (ExpectCheck& c : checks) {
       if (!c.violation) c.violation = check(c, f.t_s, row[c.column]);
     }
@@ -440,25 +490,31 @@ int run(const RunOptions& o) {
     ++frames;
     if (!o.quiet && f.t_s >= next_status) {
       next_status = f.t_s + (o.fast ? 1.0 : 0.25);
-      std::string line = o.fast ? format_progress(f.t_s, sc.duration_s)
+      std::string line = o.fast ? format_progress(std::min(f.t_s, sc.duration_s), sc.duration_s) +
+                                      (parking ? "  parking" : "")
                                 : format_status(status_of(f, com_of(port.get())), terminal);
       if (health != LinkHealth::live) {
         line += fmt::format("  INPUT {}: {}", health == LinkHealth::holding ? "HOLD" : "LOST",
                             to_string(source));
       }
       if (terminal) {
-        fmt::print("\r{}\x1b[K", line);
+        console.out("\r{}\x1b[K", line);
       } else {
-        fmt::print("{}\n", line);
+        console.out("{}\n", line);
       }
-      std::fflush(stdout);
     }
   }
-  log.flush();
+  if (log_error.empty()) {
+    try {
+      log.flush();
+    } catch (const std::runtime_error& e) {
+      log_error = e.what();
+    }
+  }
   const double wall_s = monotonic_s() - wall_start;
   const double cpu_s = process_cpu_s() - cpu_start;
   leave_realtime(scheduling);
-  if (!o.quiet && terminal) fmt::print("\n");
+  if (!o.quiet && terminal) console.out("\n");
 
   // summary.json: what a reviewer of the run wants on one page.
   nlohmann::json s;
@@ -473,6 +529,7 @@ int run(const RunOptions& o) {
   s["frames"] = frames;
   s["stop_reason"] = stop_reason;
   s["parked"] = sim.parked();
+  if (!log_error.empty()) s["log_error"] = log_error;
   const char* axes[6] = {"x_m", "y_m", "z_m", "roll_deg", "pitch_deg", "yaw_deg"};
   for (std::size_t i = 0; i < 6; ++i) {
     const double k = i < 3 ? 1.0 : units::to_deg(1.0);
@@ -512,7 +569,10 @@ int run(const RunOptions& o) {
     s["serial"] = {{"device", o.serial},
                    {"frames_sent", serial_sent},
                    {"frames_dropped", serial_dropped},
-                   {"disconnects", port->counters().disconnects}};
+                   {"disconnects", port->counters().disconnects},
+                   // Whether the servos heard the last frame (the park) at all.
+                   {"connected_at_end", port->state() == comms::LinkState::connected},
+                   {"events", serial_events}};
   }
   nlohmann::json& inputs = s["inputs"];
   inputs["lost_timeout_s"] = timeouts.lost_timeout_s;
@@ -539,18 +599,31 @@ int run(const RunOptions& o) {
     if (c.violation) failed.push_back(*c.violation);
   }
   s["expect_failures"] = failed;
-  std::ofstream(out_dir / "summary.json") << s.dump(2) << "\n";
+  {
+    const std::filesystem::path path = out_dir / "summary.json";
+    std::ofstream f(path);
+    f << s.dump(2) << "\n";
+    f.close();
+    if (!f) {
+      console.err("aeroworks run: {}: cannot write\n", path.string());
+      return 1;
+    }
+  }
 
+  if (!log_error.empty()) {
+    console.err("aeroworks run: {} (the log ends early; no plots)\n", log_error);
+    return 1;
+  }
   std::string plot_error;
   if (!draw_plots(out_dir / "log.csv", out_dir, "motion", motion_panels(), plot_error)) {
-    fmt::print(stderr, "aeroworks run: no plots: {}\n", plot_error);
+    console.err("aeroworks run: no plots: {}\n", plot_error);
   }
   if (!o.quiet) {
-    fmt::print("{}: {:.1f} s simulated in {:.2f} s ({}), log and plots in {}\n", sc.file,
-               sim.last().t_s, wall_s, stop_reason, out_dir.string());
+    console.out("{}: {:.1f} s simulated in {:.2f} s ({}), log and plots in {}\n", sc.file,
+                sim.last().t_s, wall_s, stop_reason, out_dir.string());
   }
   for (const nlohmann::json& v : failed)
-    fmt::print(stderr, "aeroworks run: {}: {}\n", sc.file, v.get<std::string>());
+    console.err("aeroworks run: {}: {}\n", sc.file, v.get<std::string>());
   return failed.empty() ? 0 : 1;
 }
 
@@ -569,9 +642,9 @@ void register_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--platform", o->platform, "Override the scenario's platform file")
       ->check(CLI::ExistingFile);
   cmd->add_option("--duration", o->duration_s, "Override the duration, s")
-      ->check(CLI::Range(0.0, 86400.0));
+      ->check(finite_range(0.0, 86400.0));
   cmd->add_option("--rate", o->rate_hz, "Override the frame rate, Hz")
-      ->check(CLI::Range(20.0, 1000.0));
+      ->check(finite_range(20.0, 1000.0));
   cmd->add_flag("--fast", o->fast, "Run as fast as possible (batch), with a progress bar");
   cmd->add_flag("--quiet", o->quiet, "No status line");
   cmd->add_flag("--realtime", o->realtime,

@@ -1,6 +1,9 @@
-// SIGINT and SIGTERM ask the simulator to park the platform and stop: the handler only
-// sets a flag that the frame loop reads, so the park sequence runs in normal code with the
-// serial port and the log still open.
+// SIGINT, SIGTERM and SIGHUP (a closed terminal or SSH session) ask the simulator to park
+// the platform and stop: the handler only sets a flag that the frame loop reads, so the
+// park sequence runs in normal code with the serial port and the log still open. SIGPIPE
+// and SIGXFSZ are ignored: a reader of the status output that goes away (`| head`), or a
+// log past the file size limit, makes that write fail, which the simulator handles (it
+// parks on a failed log write), instead of killing it with the platform raised.
 #pragma once
 
 namespace aw::apps {

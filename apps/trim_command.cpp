@@ -361,12 +361,12 @@ void register_trim_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--sideslip", opts->sideslip, "Steady-heading sideslip angle (rad, or deg)");
   cmd->add_option("--throttle", opts->throttle,
                   "Fix the throttle (0..1) and solve the flight-path angle")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_range(0.0, 1.0));
   cmd->add_option("--flaps", opts->flaps_deg, "Flap deflection, degrees");
   cmd->add_flag("--ground", opts->ground, "Trim at rest on the landing gear");
   cmd->add_option("--xcg", opts->xcg,
                   "CG position as a fraction of the mean aerodynamic chord the data file defines")
-      ->check(CLI::Range(-1.0, 2.0));
+      ->check(finite_range(-1.0, 2.0));
   cmd->add_option("--lat", opts->lat, "Latitude (rad, or deg)");
   cmd->add_option("--lon", opts->lon, "Longitude (rad, or deg)");
   cmd->add_option("--heading", opts->heading, "True heading (rad, or deg)");

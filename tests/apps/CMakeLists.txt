@@ -72,6 +72,20 @@ aw_ik_test("--draw writes an SVG with the base, plate, arms and rods in two view
   "^48 lines\n$"
   sh -c "$<TARGET_FILE:aeroworks> ik --platform ${AW_MODEL} --pose 0 0 0 0 0 10deg --draw ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg >/dev/null && python3 -c \"print(len(__import__('xml.dom.minidom').dom.minidom.parse(__import__('sys').argv[1]).getElementsByTagName('line')), 'lines')\" ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg")
 
+# aeroworks run's command line: numbers out of range, NaN included, are refused by name.
+function(aw_run_option_test name expected)
+  add_test(NAME "apps: run ${name}" COMMAND aeroworks run data/scenarios/cruise.yaml ${ARGN}
+    --out ${CMAKE_CURRENT_BINARY_DIR}/run-option-test)
+  set_tests_properties("apps: run ${name}" PROPERTIES
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
+endfunction()
+aw_run_option_test("refuses a duration that is not a number"
+  "--duration: Value nan not a number in \\[0, 86400\\]" --duration nan)
+aw_run_option_test("refuses a frame rate that is not a number"
+  "--rate: Value nan not a number in \\[20, 1000\\]" --rate nan)
+aw_run_option_test("refuses a frame rate below 20 Hz"
+  "--rate: Value 19 not a number in \\[20, 1000\\]" --rate 19)
+
 # aeroworks run end to end, on the real executable.
 aw_add_test_suite(apps_run
   SOURCES test_run.cpp test_manoeuvres.cpp

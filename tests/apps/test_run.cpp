@@ -9,11 +9,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -32,14 +36,15 @@ namespace {
 
 const std::filesystem::path source = AW_SOURCE_DIR;
 
-// `aeroworks run` of the cruise scenario in real time, as a child process.
-pid_t spawn_cruise(const std::filesystem::path& dir, std::vector<std::string> extra) {
+// `aeroworks run` of a scenario as a child process; in_child runs between fork and exec
+// (to redirect its output or set its limits).
+pid_t spawn_run(const std::filesystem::path& scenario, const std::filesystem::path& dir,
+                std::vector<std::string> extra, const std::function<void()>& in_child = {}) {
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
-    std::vector<std::string> args = {
-        AW_AEROWORKS, "run",        (source / "data/scenarios/cruise.yaml").string(),
-        "--out",      dir.string(), "--quiet"};
+    if (in_child) in_child();
+    std::vector<std::string> args = {AW_AEROWORKS, "run", scenario.string(), "--out", dir.string()};
     args.insert(args.end(), extra.begin(), extra.end());
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -49,6 +54,60 @@ pid_t spawn_cruise(const std::filesystem::path& dir, std::vector<std::string> ex
   }
   return pid;
 }
+
+// The cruise scenario in real time, quietly.
+pid_t spawn_cruise(const std::filesystem::path& dir, std::vector<std::string> extra) {
+  extra.emplace_back("--quiet");
+  return spawn_run(source / "data/scenarios/cruise.yaml", dir, extra);
+}
+
+int exit_status(pid_t pid) {
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  REQUIRE_MESSAGE(WIFEXITED(status), "ended by signal ", WTERMSIG(status));
+  return WEXITSTATUS(status);
+}
+
+// The far end of a pseudo-terminal, standing in for a Maestro: what the run writes to it.
+class PtyPeer {
+ public:
+  PtyPeer() {
+    REQUIRE(openpty(&master_, &slave_, name_, nullptr, nullptr) == 0);
+    // The slave stays open in this process too, so the device exists until the run opens it.
+    reader_ = std::thread([this] {
+      std::uint8_t buf[4096];
+      while (!done_) {
+        pollfd p{master_, POLLIN, 0};
+        if (poll(&p, 1, 50) > 0 && (p.revents & POLLIN)) {
+          const ssize_t n = read(master_, buf, sizeof buf);
+          if (n > 0) bytes_.insert(bytes_.end(), buf, buf + n);
+        }
+      }
+    });
+  }
+  ~PtyPeer() { stop(); }
+  PtyPeer(const PtyPeer&) = delete;
+  PtyPeer& operator=(const PtyPeer&) = delete;
+  std::string device() const { return name_; }
+  // Everything the run wrote, once the last of it has had time to arrive.
+  const std::vector<std::uint8_t>& stop() {
+    if (reader_.joinable()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      done_ = true;
+      reader_.join();
+      close(slave_);
+      close(master_);
+    }
+    return bytes_;
+  }
+
+ private:
+  int master_ = -1, slave_ = -1;
+  char name_[256] = {};
+  std::atomic<bool> done_{false};
+  std::vector<std::uint8_t> bytes_;
+  std::thread reader_;
+};
 
 int run_aeroworks(const std::string& args) {
   const std::string cmd = std::string("\"") + AW_AEROWORKS + "\" run " + args + " --quiet";
@@ -179,31 +238,13 @@ TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
 
 TEST_CASE(
     "--serial: one Set Multiple Targets frame per frame, every target inside the servo range") {
-  int master = -1, slave = -1;
-  char name[256] = {};
-  REQUIRE(openpty(&master, &slave, name, nullptr, nullptr) == 0);
-  // Keep the slave open in this process too, so the device exists until the run opens it.
-  std::vector<std::uint8_t> bytes;
-  bool done = false;
-  std::thread reader([&] {
-    std::uint8_t buf[4096];
-    while (!done) {
-      pollfd p{master, POLLIN, 0};
-      if (poll(&p, 1, 50) > 0 && (p.revents & POLLIN)) {
-        const ssize_t n = read(master, buf, sizeof buf);
-        if (n > 0) bytes.insert(bytes.end(), buf, buf + n);
-      }
-    }
-  });
+  PtyPeer peer;
   const auto dir = out_dir("serial");
   // In real time, as a real Maestro takes frames: 1 s of the scenario, then the park.
-  const int rc = run_aeroworks((source / "data/scenarios/roll.yaml").string() +
-                               " --duration 1 --serial " + name + " --out " + dir.string());
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  done = true;
-  reader.join();
-  close(slave);
-  close(master);
+  const int rc =
+      run_aeroworks((source / "data/scenarios/roll.yaml").string() + " --duration 1 --serial " +
+                    peer.device() + " --out " + dir.string());
+  const std::vector<std::uint8_t>& bytes = peer.stop();
   REQUIRE(rc == 0);
   const CsvTable log = read_csv(dir / "log.csv");
 
@@ -240,23 +281,85 @@ TEST_CASE(
   CHECK(summary(dir)["serial"]["frames_dropped"] == 0);
 }
 
-TEST_CASE("SIGTERM mid-run parks the platform and leaves a complete, readable log") {
-  const auto dir = out_dir("sigterm");
-  const pid_t pid = spawn_cruise(dir, {});
-  std::this_thread::sleep_for(std::chrono::milliseconds(5000));  // engaged and running
-  REQUIRE(kill(pid, SIGTERM) == 0);
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
+TEST_CASE("SIGTERM or SIGHUP mid-run parks the platform and leaves a complete, readable log") {
+  for (const int signal : {SIGTERM, SIGHUP}) {  // SIGHUP: the terminal or SSH session closed
+    CAPTURE(signal);
+    const auto dir = out_dir("sigterm");
+    const pid_t pid = spawn_cruise(dir, {});
+    std::this_thread::sleep_for(std::chrono::milliseconds(5000));  // engaged and running
+    REQUIRE(kill(pid, signal) == 0);
+    CHECK(exit_status(pid) == 0);
+    const auto s = summary(dir);
+    CHECK(s["stop_reason"] == "stopped by signal");
+    CHECK(s["parked"] == true);
+    CHECK(s["simulated_s"].get<double>() < 30.0);
+    const CsvTable log = read_csv(dir / "log.csv");  // throws on a torn row
+    REQUIRE(log.rows.size() > 40);
+    CHECK(log.rows.back()[log.index("motion_state")] == 0.0);  // parked
+    CHECK(s["timing"]["overruns"].get<int>() >= 0);
+  }
+}
+
+TEST_CASE("a reader of the status output that goes away does not stop the run or its park") {
+  // `aeroworks run ... | head -1`: the pipe's reader is gone before the first status line.
+  int ends[2];
+  REQUIRE(pipe(ends) == 0);
+  const auto dir = out_dir("closed-stdout");
+  const pid_t pid =
+      spawn_run(source / "data/scenarios/roll.yaml", dir, {"--duration", "3", "--fast"}, [&] {
+        dup2(ends[1], STDOUT_FILENO);
+        close(ends[0]);
+        close(ends[1]);
+      });
+  close(ends[0]);
+  close(ends[1]);
+  CHECK(exit_status(pid) == 0);
   const auto s = summary(dir);
-  CHECK(s["stop_reason"] == "stopped by signal");
+  CHECK(s["stop_reason"] == "end of scenario");
   CHECK(s["parked"] == true);
-  CHECK(s["simulated_s"].get<double>() < 30.0);
-  const CsvTable log = read_csv(dir / "log.csv");  // throws on a torn row
-  REQUIRE(log.rows.size() > 40);
-  CHECK(log.rows.back()[log.index("motion_state")] == 0.0);  // parked
-  CHECK(s["timing"]["overruns"].get<int>() >= 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  CHECK(log.rows.back()[log.index("motion_state")] == 0.0);
+}
+
+TEST_CASE("a log that cannot be written parks the platform and fails the run naming the file") {
+  // A file size limit stands in for a full disk: the log's first write, of the 64 KiB it
+  // buffers, fails (EFBIG, where a full disk gives ENOSPC), while summary.json still fits.
+  PtyPeer peer;
+  const auto dir = out_dir("log-full");
+  const pid_t pid = spawn_run(source / "data/scenarios/roll.yaml", dir,
+                              {"--duration", "8", "--quiet", "--serial", peer.device()}, [] {
+                                const rlimit limit{64 * 1024, 64 * 1024};
+                                setrlimit(RLIMIT_FSIZE, &limit);
+                              });
+  CHECK(exit_status(pid) == 1);
+  peer.stop();
+  const auto s = summary(dir);
+  CHECK(s["stop_reason"] == "log write failed");
+  CHECK(s["log_error"].get<std::string>().find("log.csv: write failed") != std::string::npos);
+  CHECK(s["parked"] == true);
+  CHECK(s["simulated_s"].get<double>() < 8.0);
+  // The frames went on to the servos after the log's last row: the park, at 40 Hz for 3 s.
+  std::ifstream written(dir / "log.csv");
+  const auto rows = static_cast<std::size_t>(
+      std::count(std::istreambuf_iterator<char>(written), std::istreambuf_iterator<char>(), '\n'));
+  CHECK(s["serial"]["frames_sent"].get<std::size_t>() >= rows + 3 * 40);
+  CHECK(s["serial"]["frames_dropped"] == 0);
+}
+
+TEST_CASE("an output folder's name is a path, never a command") {
+  // Quotes, a command separator and a substitution in the name, passed as one argument.
+  const auto base = out_dir("quoted");
+  const auto dir = base / "a';touch INJECTED;'b \"c\" $(touch INJECTED2)";
+  const pid_t pid = spawn_run(source / "data/scenarios/cruise.yaml", dir,
+                              {"--duration", "1", "--fast", "--quiet"});
+  CHECK(exit_status(pid) == 0);
+  CHECK(std::filesystem::exists(dir / "motion.png"));
+  CHECK(std::filesystem::exists(dir / "motion.svg"));
+  CHECK(std::filesystem::file_size(dir / "motion.svg") > 10000);
+  for (const char* made : {"INJECTED", "INJECTED2"}) {
+    CHECK_FALSE(std::filesystem::exists(made));
+    CHECK_FALSE(std::filesystem::exists(base / made));
+  }
 }
 
 namespace {
