@@ -34,6 +34,17 @@ std::string format_number(double v) {
 }  // namespace
 
 YamlMap YamlMap::load_file(const std::filesystem::path& file) {
+  // A device or a pipe (/dev/zero, a FIFO) would be read without end: only files are data.
+  std::error_code ec;
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
+    detail::throw_at(file.string(), 0, "", "not a regular file");
+  }
+  if (std::filesystem::is_regular_file(file, ec) &&
+      std::filesystem::file_size(file, ec) > max_file_bytes) {
+    detail::throw_at(
+        file.string(), 0, "",
+        "larger than " + std::to_string(max_file_bytes >> 20) + " MiB: not a data file");
+  }
   std::ifstream in(file);
   if (!in) detail::throw_at(file.string(), 0, "", "cannot open file");
   std::stringstream text;
@@ -41,15 +52,50 @@ YamlMap YamlMap::load_file(const std::filesystem::path& file) {
   return load_string(text.str(), file.string());
 }
 
+namespace {
+
+// yaml-cpp keeps the first of two equal keys in a mapping and drops the other without a
+// word; a data file read strictly must not say one thing twice.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file,
+                           const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      refuse_duplicate_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+    }
+  } else if (node.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;  // key, line
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+      const std::string key_path = path.empty() ? key : path + "." + key;
+      for (const auto& [k, line] : seen) {
+        if (it->first.IsScalar() && k == key) {
+          detail::throw_at(file, detail::line_of(it->first), key_path,
+                           "duplicate key (first given on line " + std::to_string(line) + ")");
+        }
+      }
+      seen.emplace_back(key, detail::line_of(it->first));
+      refuse_duplicate_keys(it->second, file, key_path);
+    }
+  }
+}
+
+}  // namespace
+
 YamlMap YamlMap::load_string(std::string_view text, std::string file_name) {
   auto file = std::make_shared<const std::string>(std::move(file_name));
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(text));
+    const std::vector<YAML::Node> documents = YAML::LoadAll(std::string(text));
+    if (documents.size() > 1) {
+      detail::throw_at(*file, detail::line_of(documents[1]), "",
+                       "more than one YAML document (a second '---'): one file, one document");
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::Exception& e) {
     detail::throw_at(*file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) detail::throw_at(*file, detail::line_of(root), "", "expected a mapping");
+  refuse_duplicate_keys(root, *file, "");
   return YamlMap(root, file, "");
 }
 
@@ -132,11 +178,13 @@ YamlMap YamlMap::map(std::string_view key) const {
 }
 
 std::optional<YamlMap> YamlMap::optional_map(std::string_view key) const {
-  if (!has(key)) {
-    used_->emplace(key);
-    return std::nullopt;
-  }
+  mark_read(key);
+  if (!has(key)) return std::nullopt;
   return map(key);
+}
+
+void YamlMap::mark_read(std::string_view key) const {
+  used_->emplace(key);
 }
 
 YamlList YamlMap::list(std::string_view key) const {
@@ -156,7 +204,9 @@ void YamlMap::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string& key = it->first.Scalar();
     if (!used_->contains(key)) {
-      detail::throw_at(*file_, detail::line_of(it->first), key_path(key), "unknown key");
+      // A known key given no value was never asked for as such: say both readings.
+      detail::throw_at(*file_, detail::line_of(it->first), key_path(key),
+                       it->second.IsNull() ? "unknown key, or one given no value" : "unknown key");
     }
   }
 }

@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -33,9 +34,11 @@ class YamlList;
 
 class YamlMap {
  public:
-  // Parses a file; throws YamlError naming the file (and line) when it cannot be read,
-  // is not valid YAML, or its top level is not a mapping.
+  // Parses a file; throws YamlError naming the file (and line) when it cannot be read, is
+  // not a regular file or is over max_file_bytes, is not valid YAML, holds more than one
+  // document, says a key twice in one mapping, or its top level is not a mapping.
   static YamlMap load_file(const std::filesystem::path& file);
+  static constexpr std::uintmax_t max_file_bytes = 64u << 20;
   // Parses text as if it were the named file (for tests and embedded defaults).
   static YamlMap load_string(std::string_view text, std::string file_name);
 
@@ -48,12 +51,16 @@ class YamlMap {
   template <class T>
   T get(std::string_view key) const;
   // An optional value with a default.
+  // An optional value with a default. An optional key given as null (`key: ~`, or `key:`
+  // with nothing after it) takes the default too, and is not then an unknown key.
   template <class T>
   T get_or(std::string_view key, T fallback) const {
+    mark_read(key);
     return has(key) ? get<T>(key) : fallback;
   }
   template <class T>
   std::optional<T> get_optional(std::string_view key) const {
+    mark_read(key);
     if (!has(key)) return std::nullopt;
     return get<T>(key);
   }
@@ -101,6 +108,7 @@ class YamlMap {
 
  private:
   YAML::Node child(std::string_view key) const;  // marks the key as used
+  void mark_read(std::string_view key) const;    // asked for, whether present or not
   std::string key_path(std::string_view key) const;
 
   YAML::Node node_;

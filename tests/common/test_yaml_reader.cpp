@@ -66,3 +66,34 @@ TEST_CASE("malformed YAML and missing files are named") {
   CHECK(error_of([] { (void)YamlMap::load_file("/nonexistent/x.yaml"); }) ==
         "/nonexistent/x.yaml: cannot open file");
 }
+
+TEST_CASE("a key said twice in one mapping is refused at its second line") {
+  CHECK(error_of([] { (void)YamlMap::load_string("a: 1\nb: 2\na: 3\n", "t.yaml"); }) ==
+        "t.yaml:3: a: duplicate key (first given on line 1)");
+  CHECK(error_of([] { (void)YamlMap::load_string("s:\n  l:\n    - {t: 1, t: 7}\n", "t.yaml"); }) ==
+        "t.yaml:3: s.l[0].t: duplicate key (first given on line 3)");
+  // The same key in two mappings is two keys.
+  CHECK(error_of([] { (void)YamlMap::load_string("a: {t: 1}\nb: {t: 2}\n", "t.yaml"); }) ==
+        "no error");
+}
+
+TEST_CASE("a file holds one document") {
+  const std::string e = error_of([] { (void)YamlMap::load_string("a: 1\n---\nb: 2\n", "t.yaml"); });
+  CHECK(e.starts_with("t.yaml:3: "));
+  CHECK(e.find("more than one YAML document") != std::string::npos);
+}
+
+TEST_CASE("an optional key given no value takes its default, and an unknown one is still named") {
+  const YamlMap root = YamlMap::load_string("a: ~\nb:\nc: 2\n", "t.yaml");
+  CHECK(root.get_or<double>("a", 5.0) == 5.0);
+  CHECK_FALSE(root.get_optional<double>("b"));
+  CHECK(error_of([&] { root.finish(); }) == "t.yaml:3: c: unknown key");
+  const YamlMap typo = YamlMap::load_string("tirm: ~\n", "t.yaml");
+  CHECK(error_of([&] { typo.finish(); }) == "t.yaml:1: tirm: unknown key, or one given no value");
+}
+
+TEST_CASE("only regular files are read: a device or a folder is refused, not read forever") {
+  CHECK(error_of([] { (void)YamlMap::load_file("/dev/zero"); }) == "/dev/zero: not a regular file");
+  CHECK(error_of([] { (void)YamlMap::load_file(AW_SOURCE_DIR "/data"); }) ==
+        std::string(AW_SOURCE_DIR "/data") + ": not a regular file");
+}
