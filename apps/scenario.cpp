@@ -1,5 +1,7 @@
 #include "apps/scenario.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -110,15 +112,27 @@ InitialCondition read_initial(const YamlMap& m) {
   if (m.has("velocity_ned_mps") && m.has("airspeed_mps")) {
     m.fail("airspeed_mps", "give either velocity_ned_mps or airspeed_mps, not both");
   }
-  if (m.has("velocity_ned_mps")) ic.velocity_ned_mps = m.array<3>("velocity_ned_mps");
-  if (m.has("airspeed_mps")) ic.airspeed_mps = m.non_negative("airspeed_mps");
-  if (m.has("body_rates_dps")) ic.body_rates_dps = m.array<3>("body_rates_dps");
+  // Bounds far beyond any aircraft's, which keep a typo (1e8) from reaching the integrator.
+  const auto bounded = [&](const char* key, double bound, const char* unit) {
+    const auto v = m.array<3>(key);
+    for (const double x : v) {
+      if (!(std::abs(x) <= bound)) {
+        m.fail(key,
+               fmt::format("each component must lie in [-{0}, {0}] {1} (got {2})", bound, unit, x));
+      }
+    }
+    return v;
+  };
+  if (m.has("velocity_ned_mps")) ic.velocity_ned_mps = bounded("velocity_ned_mps", 1000.0, "m/s");
+  if (m.has("airspeed_mps")) ic.airspeed_mps = m.in_range("airspeed_mps", 0.0, 1000.0);
+  if (m.has("body_rates_dps")) ic.body_rates_dps = bounded("body_rates_dps", 1000.0, "deg/s");
   const auto trim = m.get_or<std::string>("trim", "none");
   if (trim == "none") {
     ic.trim = InitialTrim::none;
   } else if (trim == "level") {
     ic.trim = InitialTrim::level;
     if (!ic.airspeed_mps) m.fail("trim", "trim: level needs airspeed_mps");
+    if (!(*ic.airspeed_mps > 0.0)) m.fail("airspeed_mps", "trim: level needs a positive airspeed");
   } else if (trim == "ground") {
     ic.trim = InitialTrim::ground;
   } else {
@@ -128,7 +142,14 @@ InitialCondition read_initial(const YamlMap& m) {
     if (ic.trim != InitialTrim::level) m.fail("flight_path_deg", "needs trim: level");
     ic.flight_path_deg = m.in_range("flight_path_deg", -30.0, 30.0);
   }
-  ic.ground_elevation_m = m.get_optional<double>("ground_elevation_m");
+  if (m.has("ground_elevation_m"))
+    ic.ground_elevation_m = m.in_range("ground_elevation_m", -500.0, 30000.0);
+  // The ground trim puts the aircraft on its gear; any other start must have its CG above
+  // the ground (the simulator's default elevation is 0 then).
+  if (ic.trim != InitialTrim::ground && ic.alt_m < ic.ground_m()) {
+    m.fail("alt_m",
+           fmt::format("{} m puts the CG below the ground, at {} m", ic.alt_m, ic.ground_m()));
+  }
   if (auto c = m.optional_map("controls")) ic.controls = read_controls(*c);
   m.finish();
   return ic;
@@ -218,6 +239,7 @@ std::filesystem::path resolve(const YamlMap& m, const std::string& key,
   const std::filesystem::path p = m.get<std::string>(key);
   const std::filesystem::path full = p.is_absolute() ? p : folder / p;
   if (!std::filesystem::exists(full)) m.fail(key, "no such file: " + full.string());
+  if (!std::filesystem::is_regular_file(full)) m.fail(key, "not a file: " + full.string());
   return full.lexically_normal();
 }
 

@@ -84,6 +84,11 @@ struct InitialCondition {
   // else 0.
   std::optional<double> ground_elevation_m;
   aircraft::ControlInputs controls;  // controls at t = 0, before any input
+
+  // ground_elevation_m or its default.
+  double ground_m() const {
+    return ground_elevation_m.value_or(trim == InitialTrim::ground ? alt_m : 0.0);
+  }
 };
 
 struct Scenario {

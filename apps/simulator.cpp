@@ -86,8 +86,7 @@ Simulator::Simulator(RunSetup setup)
 void Simulator::start_aircraft() {
   Scenario& sc = setup_.scenario;
   const InitialCondition& in = sc.initial;
-  environment_.ground_elevation_m =
-      in.ground_elevation_m.value_or(in.trim == InitialTrim::ground ? in.alt_m : 0.0);
+  environment_.ground_elevation_m = in.ground_m();
   for (const Event& e : sc.events) {
     if (e.t_s > 0.0) break;
     if (e.kind == EventKind::turbulence)

@@ -41,6 +41,22 @@ std::string error_of(const std::string& extra) {
   return "no error";
 }
 
+// The error of a scenario with this aircraft path and these initial keys (from line 10).
+std::string initial_error(const std::string& initial, const std::string& aircraft = "plane.yaml") {
+  const std::string text =
+      "aircraft: '" + aircraft +
+      "'\nwashout: washout.yaml\nplatform: platform.yaml\n"
+      "duration_s: 30\nrate_hz: 40\n"
+      "initial:\n  lat_deg: 49.15\n  lon_deg: 16.69\n  euler_deg: [0, 0, 0]\n" +
+      initial;
+  try {
+    (void)read_scenario(aw::YamlMap::load_string(text, "s.yaml"), scenario_folder());
+  } catch (const aw::YamlError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 }  // namespace
 
 TEST_CASE("paths resolve against the scenario's folder and initial controls hold") {
@@ -157,4 +173,24 @@ TEST_CASE("a flight-path angle belongs to a level trim, within +/-30 deg") {
                        aw::YamlError);
   CHECK(error_of("  flight_path_deg: -3\n").find("initial.flight_path_deg: needs trim: level") !=
         std::string::npos);
+}
+
+TEST_CASE("an initial state no aircraft could be in fails by key before the first frame") {
+  CHECK(initial_error("  alt_m: 1000\n  ground_elevation_m: 5000\n") ==
+        "s.yaml:10: initial.alt_m: 1000 m puts the CG below the ground, at 5000 m");
+  CHECK(initial_error("  alt_m: -20\n") ==
+        "s.yaml:10: initial.alt_m: -20 m puts the CG below the ground, at 0 m");
+  CHECK(initial_error("  alt_m: 1000\n  ground_elevation_m: 5000\n  trim: ground\n") ==
+        "no error");  // the ground trim puts it on its gear
+  CHECK(initial_error("  alt_m: 100\n  velocity_ned_mps: [1e8, 0, 0]\n") ==
+        "s.yaml:11: initial.velocity_ned_mps: each component must lie in [-1000, 1000] m/s "
+        "(got 100000000)");
+  CHECK(initial_error("  alt_m: 100\n  body_rates_dps: [0, 1e300, 0]\n") ==
+        "s.yaml:11: initial.body_rates_dps: each component must lie in [-1000, 1000] deg/s "
+        "(got 1e+300)");
+  CHECK(initial_error("  alt_m: 100\n  airspeed_mps: 0\n  trim: level\n") ==
+        "s.yaml:11: initial.airspeed_mps: trim: level needs a positive airspeed");
+  CHECK(initial_error("  alt_m: 100\n  trim: ~\n") == "no error");  // no value: the default
+  CHECK(initial_error("  alt_m: 100\n", "") ==
+        "s.yaml:1: aircraft: not a file: " + scenario_folder().string() + "/");
 }
