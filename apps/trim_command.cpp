@@ -53,6 +53,26 @@ double quantity(const std::string& option, const std::string& text, Dimension d)
   }
 }
 
+// The range a trim variable may take, from the command line or a sweep: beyond any
+// aircraft's flight envelope, and within the atmosphere's table.
+struct VariableRange {
+  double lo, hi;
+  const char* unit;
+};
+VariableRange range_of(const std::string& variable) {
+  if (variable == "altitude") return {-500.0, 30000.0, "m"};
+  if (variable == "gamma") return {-90.0 * units::deg, 90.0 * units::deg, "rad"};
+  return {0.0, 1000.0, "m/s"};
+}
+double checked(const std::string& option, const std::string& variable, double v) {
+  const VariableRange r = range_of(variable);
+  if (!(v >= r.lo && v <= r.hi)) {
+    throw CLI::ValidationError(option, fmt::format("{} {} {} is outside [{}, {}] {}", variable, v,
+                                                   r.unit, r.lo, r.hi, r.unit));
+  }
+  return v;
+}
+
 Sweep parse_sweep(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos)
@@ -75,21 +95,26 @@ Sweep parse_sweep(const std::string& text) {
   }
   parts.push_back(rest);
   if (parts.size() != 3) throw CLI::ValidationError("--sweep", "expected VARIABLE=MIN:MAX:STEP");
-  const double lo = quantity("--sweep", parts[0], d), hi = quantity("--sweep", parts[1], d);
+  const double lo = checked("--sweep", s.variable, quantity("--sweep", parts[0], d));
+  const double hi = checked("--sweep", s.variable, quantity("--sweep", parts[1], d));
   const double step = quantity("--sweep", parts[2], d);
   if (!(step > 0.0) || !(hi >= lo))
     throw CLI::ValidationError("--sweep", "needs MIN <= MAX and STEP > 0");
-  const auto n = static_cast<std::size_t>(std::floor((hi - lo) / step + 1e-9)) + 1;
-  if (n > 10000) throw CLI::ValidationError("--sweep", "more than 10000 points");
+  // Counted in doubles: a step too small for the span gives a count beyond any integer.
+  const double count = std::floor((hi - lo) / step + 1e-9) + 1.0;
+  if (!(count <= 10000.0)) throw CLI::ValidationError("--sweep", "more than 10000 points");
+  const auto n = static_cast<std::size_t>(count);
   for (std::size_t i = 0; i < n; ++i) s.values.push_back(lo + static_cast<double>(i) * step);
   return s;
 }
 
 TrimTarget target_of(const TrimOptions& o) {
   TrimTarget t;
-  t.airspeed_mps = quantity("--airspeed", o.airspeed, Dimension::speed);
-  t.altitude_m = quantity("--altitude", o.altitude, Dimension::length);
-  t.gamma_rad = quantity("--gamma", o.gamma, Dimension::angle);
+  t.airspeed_mps =
+      checked("--airspeed", "airspeed", quantity("--airspeed", o.airspeed, Dimension::speed));
+  t.altitude_m =
+      checked("--altitude", "altitude", quantity("--altitude", o.altitude, Dimension::length));
+  t.gamma_rad = checked("--gamma", "gamma", quantity("--gamma", o.gamma, Dimension::angle));
   t.lat_rad = quantity("--lat", o.lat, Dimension::angle);
   t.lon_rad = quantity("--lon", o.lon, Dimension::angle);
   t.heading_rad = quantity("--heading", o.heading, Dimension::angle);

@@ -173,6 +173,10 @@ Geometry read_geometry(const YamlMap& root) {
   g.platform_b_m = read_joints(root.map("platform"));
   const std::array<double, 3> head = root.array<3>("head_offset_m");
   g.head_offset_b_m = Eigen::Vector3d(head[0], head[1], head[2]);
+  // The pilot's head sits on the platform: a few metres from its centre at the most.
+  if (!(g.head_offset_b_m.cwiseAbs().maxCoeff() <= 5.0)) {
+    root.fail("head_offset_m", "each component must lie in [-5, 5] m");
+  }
   g.max_condition_number = root.positive("max_condition_number");
   if (root.has("characteristic_length_m")) {
     g.characteristic_length_m = root.positive("characteristic_length_m");

@@ -24,6 +24,24 @@ add_test(NAME "apps: trim below the stall speed fails and names the limit"
 set_tests_properties("apps: trim below the stall speed fails and names the limit" PROPERTIES
   PASS_REGULAR_EXPRESSION "throttle saturates at 1.0: 27.43 m/s is below the power-on stall speed.*exit=1")
 
+# Numbers beyond any flight envelope, or too many sweep points, are refused by option.
+foreach(case IN ITEMS
+    "an altitude beyond the atmosphere|--altitude 1e308|--altitude: altitude 1e\\+308 m is outside \\[-500, 30000\\] m"
+    "a sweep step too small for its span|--altitude 1000 --sweep airspeed=50:1e3:1e-320|--sweep: more than 10000 points"
+    "a sweep past the envelope|--altitude 1000 --sweep airspeed=50:1e300:1e200|--sweep: airspeed 1e\\+300 m/s is outside"
+    "a throttle that is not a number|--airspeed 50 --throttle nan|--throttle: Value nan not a number in")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 what)
+  list(GET fields 1 args)
+  list(GET fields 2 expected)
+  separate_arguments(args)
+  add_test(NAME "apps: trim refuses ${what}"
+    COMMAND aeroworks trim --aircraft data/aircraft/c172p.yaml ${args}
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("apps: trim refuses ${what}" PROPERTIES
+    PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
+endforeach()
+
 # The README's trim examples, exactly as written there: each converges.
 set(AW_README_TRIMS
   "--aircraft data/aircraft/f16.yaml --airspeed 502ft/s --modes"

@@ -117,6 +117,8 @@ TEST_CASE("bad platform files are rejected with file, line and key") {
        "actuator.max_length_m: must be a finite number"},
       {replaced(kLinear, "[0.0, 0.0, -1.0]", "[0.0, zero, -1.0]"),
        "rig.yaml:2: head_offset_m[1]: expected a number"},
+      {replaced(kLinear, "[0.0, 0.0, -1.0]", "[1e308, 0.0, -1.0]"),
+       "rig.yaml:2: head_offset_m: each component must lie in [-5, 5] m"},
       // Legs too short to reach the upper joints from the base ring.
       {replaced(replaced(kLinear, "min_length_m: 1.2", "min_length_m: 0.2"), "max_length_m: 1.6",
                 "max_length_m: 0.3"),
