@@ -342,11 +342,13 @@ int run(const RunOptions& o) {
   RunningSpread jitter;
   FrameTiming timing;
   timing.rate_hz = sc.rate_hz;
-  // A lost or returning source, a change of source: in summary.json and on stderr.
-  const auto note = [&](double t_s, const std::string& text) {
-    input_events.push_back({{"t_s", t_s}, {"event", text}});
+  // An event: on stderr, and listed with its time in one of summary.json's event lists
+  // (note: a lost or returning source, a change of source).
+  const auto record = [&](nlohmann::json& events, double t_s, const std::string& text) {
+    events.push_back({{"t_s", t_s}, {"event", text}});
     console.err("{}aeroworks run: t {:.2f} s: {}\n", terminal ? "\r\x1b[K" : "", t_s, text);
   };
+  const auto note = [&](double t_s, const std::string& text) { record(input_events, t_s, text); };
 
   for (double t = 0.0;; t += dt) {
     if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen ||
@@ -436,8 +438,7 @@ int run(const RunOptions& o) {
                 ? fmt::format("serial {}: connected", o.serial)
                 : fmt::format("serial {}: {}; retrying", o.serial,
                               port->last_error().empty() ? "not connected" : port->last_error());
-        serial_events.push_back({{"t_s", f.t_s}, {"event", text}});
-        console.err("{}aeroworks run: t {:.2f} s: {}\n", terminal ? "\r\x1b[K" : "", f.t_s, text);
+        record(serial_events, f.t_s, text);
       }
       targets.clear();
       for (const std::uint16_t q : f.maestro_targets) {

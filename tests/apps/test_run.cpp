@@ -429,3 +429,17 @@ TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or 
   // With CAP_SYS_NICE (root, usually) SCHED_FIFO must take effect.
   if (has_capability(23)) CHECK(policy == 1);
 }
+
+TEST_CASE("a serial port that cannot be opened is named with the reason, and the run goes on") {
+  const auto dir = out_dir("no-serial");
+  REQUIRE(run_aeroworks((source / "data/scenarios/cruise.yaml").string() +
+                        " --duration 1 --fast --serial /dev/aeroworks-no-such-port --out " +
+                        dir.string()) == 0);
+  const auto serial = summary(dir)["serial"];
+  REQUIRE(serial["events"].size() >= 1);
+  CHECK(serial["events"][0]["event"].get<std::string>() ==
+        "serial /dev/aeroworks-no-such-port: open /dev/aeroworks-no-such-port: No such file or "
+        "directory; retrying");
+  CHECK(serial["frames_sent"] == 0);
+  CHECK(serial["connected_at_end"] == false);
+}
