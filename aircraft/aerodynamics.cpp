@@ -252,9 +252,10 @@ AeroWrench aero_wrench(const AeroParams& p, const AeroCoefficients& c, double qb
 
 ReferenceGeometry read_reference_geometry(const YamlMap& reference) {
   ReferenceGeometry g;
-  g.wing_area_m2 = reference.positive("wing_area_m2");
-  g.span_m = reference.positive("span_m");
-  g.chord_m = reference.positive("chord_m");
+  // Bounds far past any aircraft (an A380: 845 m^2, 80 m span).
+  g.wing_area_m2 = reference.positive("wing_area_m2", 5000.0);
+  g.span_m = reference.positive("span_m", 500.0);
+  g.chord_m = reference.positive("chord_m", 100.0);
   const auto r = reference.array<3>("aero_reference_m");
   g.aero_reference_m = Eigen::Vector3d(r[0], r[1], r[2]);
   if (reference.has("mac_leading_edge_m")) {

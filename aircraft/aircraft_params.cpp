@@ -34,7 +34,8 @@ EarthParams read_earth(const YamlMap& root) {
     earth.model = EarthModel::wgs84;
   } else if (model == "flat") {
     earth.model = EarthModel::flat;
-    earth.gravity_mps2 = section->has("gravity_mps2") ? section->positive("gravity_mps2") : 9.80665;
+    earth.gravity_mps2 =
+        section->has("gravity_mps2") ? section->positive("gravity_mps2", 100.0) : 9.80665;
   } else {
     section->fail("model", "must be 'wgs84' or 'flat' (got '" + model + "')");
   }
@@ -64,13 +65,14 @@ AtmosphereParams read_atmosphere(const YamlMap& root) {
 MassProperties read_mass(const YamlMap& root) {
   const YamlMap section = root.map("mass");
   MassProperties mass;
-  mass.mass_kg = section.positive("mass_kg");
+  // Bounds far past any aircraft (an An-225 is 640 t, an A380's yaw inertia 1e8 kg m^2).
+  mass.mass_kg = section.positive("mass_kg", 1e6);
   mass.cg_ref_m = vector3(section, "cg_m");
   const YamlMap in = section.map("inertia");
   mass.inertia_kgm2 =
-      inertia_tensor(in.positive("ixx_kgm2"), in.positive("iyy_kgm2"), in.positive("izz_kgm2"),
-                     in.get_or<double>("ixy_kgm2", 0.0), in.get_or<double>("ixz_kgm2", 0.0),
-                     in.get_or<double>("iyz_kgm2", 0.0));
+      inertia_tensor(in.positive("ixx_kgm2", 1e10), in.positive("iyy_kgm2", 1e10),
+                     in.positive("izz_kgm2", 1e10), in.get_or<double>("ixy_kgm2", 0.0),
+                     in.get_or<double>("ixz_kgm2", 0.0), in.get_or<double>("iyz_kgm2", 0.0));
   in.finish();
   // A real mass distribution has a positive definite tensor whose principal moments obey
   // the triangle inequality (each at most the sum of the other two).

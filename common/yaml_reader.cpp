@@ -144,6 +144,14 @@ double YamlMap::positive(std::string_view key) const {
   return v;
 }
 
+double YamlMap::positive(std::string_view key, double at_most) const {
+  const double v = positive(key);
+  if (!(v <= at_most)) {
+    fail(key, "must be at most " + format_number(at_most) + " (got " + format_number(v) + ")");
+  }
+  return v;
+}
+
 double YamlMap::non_negative(std::string_view key) const {
   const double v = get<double>(key);
   if (!(v >= 0.0)) fail(key, "must not be negative (got " + format_number(v) + ")");

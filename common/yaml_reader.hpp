@@ -65,8 +65,11 @@ class YamlMap {
     return get<T>(key);
   }
 
-  // Numbers with a range check: positive() > 0, non_negative() >= 0, in_range() inclusive.
+  // Numbers with a range check: positive() > 0 (and at most at_most, when given: a bound
+  // far past any real value catches a typo such as 1e308), non_negative() >= 0,
+  // in_range() inclusive.
   double positive(std::string_view key) const;
+  double positive(std::string_view key, double at_most) const;
   double non_negative(std::string_view key) const;
   double in_range(std::string_view key, double lo, double hi) const;
 

@@ -91,6 +91,8 @@ TEST_CASE("bad aircraft data fails naming the file, the line and the key") {
       error_of(replaced("mass_kg: 10", "mass_kgs: 10")).starts_with("plane.yaml:5: mass.mass_kg:"));
   CHECK(error_of(replaced("mass_kg: 10", "mass_kg: .nan")) ==
         "plane.yaml:5: mass.mass_kg: must be a finite number");
+  CHECK(error_of(replaced("mass_kg: 10", "mass_kg: 1e308")) ==
+        "plane.yaml:5: mass.mass_kg: must be at most 1e+06 (got 1e+308)");
   // A product of inertia larger than the moments: not positive definite.
   CHECK(error_of(replaced("ixz_kgm2: 0.1", "ixz_kgm2: 3"))
             .starts_with("plane.yaml:7: mass.inertia: inertia tensor is not positive definite"));
