@@ -71,8 +71,13 @@ void CsvLog::row(std::span<const double> values) {
 
 void CsvLog::flush() {
   if (buffer_.empty() || fd_ < 0) return;
-  write_all(fd_, buffer_, path_);
-  buffer_.clear();
+  // A failed write leaves the file at whatever part of the buffer went out; writing the
+  // buffer again (the destructor flushes) would repeat that part, so it is let go.
+  std::string pending;
+  pending.swap(buffer_);
+  write_all(fd_, pending, path_);
+  pending.clear();
+  buffer_.swap(pending);  // keeps the buffer's capacity: no allocation per flush
 }
 
 std::size_t CsvTable::index(const std::string& column) const {

@@ -21,7 +21,8 @@ class CsvLog {
   // Appends one row; values.size() must equal the number of columns. Non-finite values
   // are written as "nan" so a fault stays visible in the log.
   void row(std::span<const double> values);
-  // Writes what is buffered.
+  // Writes what is buffered; throws std::runtime_error naming the path when the write
+  // fails, after which the buffered rows are dropped (the file ends where the write did).
   void flush();
 
   const std::vector<std::string>& columns() const { return columns_; }
