@@ -35,15 +35,18 @@ std::string format_number(double v) {
 
 YamlMap YamlMap::load_file(const std::filesystem::path& file) {
   // A device or a pipe (/dev/zero, a FIFO) would be read without end: only files are data.
+  // A path that does not exist is left to the open below, which names it.
   std::error_code ec;
-  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
-    detail::throw_at(file.string(), 0, "", "not a regular file");
-  }
-  if (std::filesystem::is_regular_file(file, ec) &&
-      std::filesystem::file_size(file, ec) > max_file_bytes) {
-    detail::throw_at(
-        file.string(), 0, "",
-        "larger than " + std::to_string(max_file_bytes >> 20) + " MiB: not a data file");
+  const std::filesystem::file_status status = std::filesystem::status(file, ec);
+  if (std::filesystem::exists(status)) {
+    if (!std::filesystem::is_regular_file(status)) {
+      detail::throw_at(file.string(), 0, "", "not a regular file");
+    }
+    if (std::filesystem::file_size(file, ec) > max_file_bytes) {
+      detail::throw_at(
+          file.string(), 0, "",
+          "larger than " + std::to_string(max_file_bytes >> 20) + " MiB: not a data file");
+    }
   }
   std::ifstream in(file);
   if (!in) detail::throw_at(file.string(), 0, "", "cannot open file");
@@ -67,13 +70,15 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& file,
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
       const std::string key_path = path.empty() ? key : path + "." + key;
-      for (const auto& [k, line] : seen) {
-        if (it->first.IsScalar() && k == key) {
-          detail::throw_at(file, detail::line_of(it->first), key_path,
-                           "duplicate key (first given on line " + std::to_string(line) + ")");
+      if (it->first.IsScalar()) {  // a non-scalar key is no key of the project's files
+        for (const auto& [k, line] : seen) {
+          if (k == key) {
+            detail::throw_at(file, detail::line_of(it->first), key_path,
+                             "duplicate key (first given on line " + std::to_string(line) + ")");
+          }
         }
+        seen.emplace_back(key, detail::line_of(it->first));
       }
-      seen.emplace_back(key, detail::line_of(it->first));
       refuse_duplicate_keys(it->second, file, key_path);
     }
   }

@@ -50,7 +50,6 @@ class YamlMap {
   // must be finite.
   template <class T>
   T get(std::string_view key) const;
-  // An optional value with a default.
   // An optional value with a default. An optional key given as null (`key: ~`, or `key:`
   // with nothing after it) takes the default too, and is not then an unknown key.
   template <class T>
