@@ -674,13 +674,18 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "simulator's DDS MotionInput (implies --dds)")
       ->check(CLI::IsMember({"aircraft", "dds-motion"}))
       ->capture_default_str();
-  cmd->add_option("--input-timeout", o->input_timeout_text,
-                  "How long a lost input is held before the platform washes out to neutral "
-                  "(default 2 s; a unit suffix is allowed: 500ms)");
-  cmd->callback([o, &exit_code] {
+  CLI::Option* input_timeout =
+      cmd->add_option("--input-timeout", o->input_timeout_text,
+                      "How long a lost input is held before the platform washes out to neutral "
+                      "(default 2 s; a unit suffix is allowed: 500ms)");
+  cmd->callback([o, input_timeout, &exit_code] {
     if (!o->input_mapping.empty()) o->joystick = true;
-    if (!o->input_timeout_text.empty()) {
-      o->input_timeout_s = units::parse_quantity(o->input_timeout_text, units::Dimension::time);
+    if (input_timeout->count() > 0) {
+      try {
+        o->input_timeout_s = units::parse_quantity(o->input_timeout_text, units::Dimension::time);
+      } catch (const std::exception& e) {
+        throw CLI::ValidationError("--input-timeout", e.what());
+      }
       if (!(o->input_timeout_s > 0.0 && o->input_timeout_s <= 600.0))
         throw CLI::ValidationError("--input-timeout", "must be between 0 and 600 s");
     }

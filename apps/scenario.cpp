@@ -104,6 +104,7 @@ InitialCondition read_initial(const YamlMap& m) {
   ic.lat_deg = m.in_range("lat_deg", -90.0, 90.0);
   ic.lon_deg = m.in_range("lon_deg", -180.0, 360.0);
   ic.alt_m = m.in_range("alt_m", -500.0, 30000.0);
+  ic.alt_line = m.line_of("alt_m");
   const auto euler = m.array<3>("euler_deg");
   ic.roll_deg = euler[0];
   ic.pitch_deg = euler[1];

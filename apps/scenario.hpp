@@ -70,6 +70,7 @@ struct InitialCondition {
   double lat_deg = 0.0;
   double lon_deg = 0.0;
   double alt_m = 0.0;
+  int alt_line = 0;  // where alt_m was written, for errors found once the aircraft exists
   double roll_deg = 0.0;
   double pitch_deg = 0.0;
   double heading_deg = 0.0;

@@ -1,8 +1,13 @@
 #include "apps/simulator.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "aircraft/airframe.hpp"
+#include "aircraft/equations_of_motion.hpp"
 #include "aircraft/trim.hpp"
 #include "common/units.hpp"
 #include "cueing/washout_params.hpp"
@@ -45,6 +50,39 @@ pf::Pose park_pose(const pf::Geometry& g) {
   pf::Pose p;
   p.p_w_m = {0.0, 0.0, 0.9 * lo};
   return p;
+}
+
+// A start whose gear springs would push harder than this many times the aircraft's weight
+// is refused: beyond the limit load factors a light aircraft's gear is built for (CS-LSA
+// and CS-23 landing cases, 2 to 4), the springs would throw it into the air at the first
+// step instead of starting it anywhere a pilot could.
+constexpr double max_start_gear_load = 4.0;
+
+// Refuses an untrimmed start with the gear pressed deep into the runway (the scenario's
+// alt_m too low for its attitude), naming the scenario's line.
+void check_gear_at_start(const Scenario& sc, const ac::Aircraft& aircraft,
+                         const ac::Simulation& sim) {
+  const auto* airframe = dynamic_cast<const ac::Airframe*>(aircraft.forces.get());
+  if (airframe == nullptr || !airframe->params().gear) return;
+  const ac::GearParams& gear = *airframe->params().gear;
+  const ac::FlightCondition fc =
+      ac::flight_condition(aircraft.params, sim.environment(), 0.0, sim.rigid_body_state(), false);
+  double spring_n = 0.0;
+  double deepest_m = 0.0;
+  for (const ac::ContactPoint& c : gear.points) {
+    const double h = ac::contact_height_m(gear, c, fc, airframe->params().cg_m, 0.0);
+    if (h >= 0.0) continue;
+    spring_n += c.spring_npm * -h;
+    deepest_m = std::max(deepest_m, -h);
+  }
+  const double weight_n = aircraft.params.mass.mass_kg * units::g0;
+  if (!(spring_n > max_start_gear_load * weight_n)) return;
+  throw std::runtime_error(fmt::format(
+      "{}:{}: initial.alt_m: the gear is pressed up to {:.3g} m into the runway at the start; "
+      "its springs would push with {:.3g} times the aircraft's weight (at most {:g}). Raise "
+      "alt_m by {:.3g} m to put the wheels on the runway, or use trim: ground",
+      sc.file, sc.initial.alt_line, deepest_m, spring_n / weight_n, max_start_gear_load,
+      deepest_m));
 }
 
 }  // namespace
@@ -141,7 +179,11 @@ void Simulator::start_aircraft() {
   }
   sim_ = std::make_unique<ac::Simulation>(setup_.aircraft.params, setup_.aircraft.forces, ic,
                                           environment_, sc.initial.controls);
-  if (trimmed) sim_->set_state(0.0, trimmed->state, trimmed->model_x);
+  if (trimmed) {
+    sim_->set_state(0.0, trimmed->state, trimmed->model_x);
+  } else {
+    check_gear_at_start(sc, setup_.aircraft, *sim_);
+  }
   out_.aircraft = sim_->state();
 }
 

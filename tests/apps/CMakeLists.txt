@@ -103,6 +103,15 @@ aw_run_option_test("refuses a frame rate that is not a number"
   "--rate: Value nan not a number in \\[20, 1000\\]" --rate nan)
 aw_run_option_test("refuses a frame rate below 20 Hz"
   "--rate: Value 19 not a number in \\[20, 1000\\]" --rate 19)
+# An empty argument does not survive a CMake list, so this one goes through the shell.
+add_test(NAME "apps: run refuses an input timeout given no value"
+  COMMAND sh -c "$<TARGET_FILE:aeroworks> run data/scenarios/cruise.yaml --input-timeout '' --out ${CMAKE_CURRENT_BINARY_DIR}/run-option-test")
+set_tests_properties("apps: run refuses an input timeout given no value" PROPERTIES
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "--input-timeout: '' is not a number" LABELS apps)
+aw_run_option_test("refuses an input timeout in a unit of another dimension"
+  "--input-timeout: '3kg': unknown unit 'kg'" --input-timeout 3kg)
+aw_run_option_test("refuses an input timeout of zero"
+  "--input-timeout: must be between 0 and 600 s" --input-timeout 0)
 
 # aeroworks run end to end, on the real executable.
 aw_add_test_suite(apps_run

@@ -1,5 +1,6 @@
-// What the tests of `aeroworks run` share: a fresh output folder per test, the run's
-// summary.json, and the values of a log column over a time window.
+// What the tests of `aeroworks run` share: a fresh output folder per test, edited copies of
+// the shipped scenarios, the run's summary.json, and the values of a log column over a
+// time window.
 #pragma once
 
 #include <doctest/doctest.h>
@@ -7,6 +8,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -21,6 +24,31 @@ inline std::filesystem::path out_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// A copy of the shipped data/scenarios/<name> at `file`, its text changed by `edit`; its
+// relative paths (../aircraft/...) are made absolute, so they point back into data/.
+inline std::filesystem::path scenario_copy(const std::string& name,
+                                           const std::filesystem::path& file,
+                                           const std::function<void(std::string&)>& edit) {
+  const std::filesystem::path data = std::filesystem::path(AW_SOURCE_DIR) / "data";
+  std::ifstream in(data / "scenarios" / name);
+  REQUIRE_MESSAGE(in.good(), "no shipped scenario ", name);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  edit(text);
+  for (std::size_t at; (at = text.find("../")) != std::string::npos;) {
+    text.replace(at, 3, data.string() + "/");
+  }
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  return file;
+}
+
+// Replaces the first `from` in text by `to`; the test stops if there is none.
+inline void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE_MESSAGE(at != std::string::npos, "no '", from, "' to replace");
+  text.replace(at, from.size(), to);
 }
 
 inline nlohmann::json summary(const std::filesystem::path& dir) {

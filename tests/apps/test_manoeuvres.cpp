@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -55,25 +56,21 @@ double high_frequency(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 2));
 }
 
-// A copy of a shipped scenario beside the run's output, with its file paths made absolute
-// and the given lines removed.
+// A copy of a shipped scenario beside the run's output without the lines holding any of
+// `drop`.
 std::filesystem::path variant(const std::string& name, const std::filesystem::path& dir,
                               const std::vector<std::string>& drop) {
-  std::ifstream in(source / "data/scenarios" / name);
-  std::string text, line;
-  while (std::getline(in, line)) {
-    const bool dropped = std::any_of(drop.begin(), drop.end(), [&](const std::string& d) {
-      return line.find(d) != std::string::npos;
-    });
-    if (dropped) continue;
-    for (std::size_t at; (at = line.find("../")) != std::string::npos;) {
-      line.replace(at, 3, (source / "data").string() + "/");
+  return scenario_copy(name, dir / ("variant-" + name), [&](std::string& text) {
+    std::istringstream in(text);
+    std::string kept, line;
+    while (std::getline(in, line)) {
+      const bool dropped = std::any_of(drop.begin(), drop.end(), [&](const std::string& d) {
+        return line.find(d) != std::string::npos;
+      });
+      if (!dropped) kept += line + "\n";
     }
-    text += line + "\n";
-  }
-  const auto file = dir / ("variant-" + name);
-  std::ofstream(file) << text;
-  return file;
+    text = kept;
+  });
 }
 
 }  // namespace

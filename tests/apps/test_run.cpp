@@ -217,23 +217,45 @@ TEST_CASE("cruise: a trimmed aircraft with no input holds its altitude and the p
 
 TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
   const auto dir = out_dir("expect");
-  std::filesystem::create_directories(dir);
-  std::ifstream in(source / "data/scenarios/cruise.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  text.replace(text.find("{column: alt_m, min: 995, max: 1005}"), 36,
-               "{column: alt_m, min: 995, max: 999}");
-  // The copy lives beside the run's output; its file paths point back into data/.
-  for (std::size_t at; (at = text.find("../")) != std::string::npos;) {
-    text.replace(at, 3, (source / "data").string() + "/");
-  }
-  const auto file = dir / "expect.yaml";
-  std::ofstream(file) << text;
+  const auto file = scenario_copy("cruise.yaml", dir / "expect.yaml", [](std::string& text) {
+    replace_once(text, "{column: alt_m, min: 995, max: 1005}",
+                 "{column: alt_m, min: 995, max: 999}");
+  });
   const int rc =
       run_aeroworks(file.string() + " --fast --duration 5 --out " + dir.string() + " 2>/dev/null");
   CHECK(rc == 1);
   const auto s = summary(dir);
   REQUIRE(s["expect_failures"].size() == 1);
   CHECK(s["expect_failures"][0].get<std::string>().find("alt_m") != std::string::npos);
+}
+
+TEST_CASE("a start with the gear pressed deep into the runway fails before the first frame") {
+  // The take-off without its ground trim, from a given CG height over the runway at 237 m:
+  // the SportStar's nose and main wheels are 1.05 m below its CG at zero pitch.
+  const auto dir = out_dir("gear-start");
+  const auto start_at = [&](const std::string& alt) {
+    return scenario_copy("takeoff.yaml", dir / ("start-" + alt + ".yaml"), [&](std::string& text) {
+      replace_once(text, "  alt_m: 237\n", "  alt_m: " + alt + "\n");
+      replace_once(text, "  trim: ground\n", "  ground_elevation_m: 237\n");
+    });
+  };
+  // 0.5 m up: the wheels 0.55 m into the runway, eleven times the 0.05 m the springs give
+  // under the weight they share.
+  const auto deep = start_at("237.5");
+  const auto err = dir / "deep.err";
+  const int rc = run_aeroworks(deep.string() + " --fast --out " + (dir / "deep").string() + " 2>" +
+                               err.string());
+  CHECK(rc == 1);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  CHECK_MESSAGE(text.find(deep.string() + ":14: initial.alt_m: the gear is pressed up to 0.55 m") !=
+                    std::string::npos,
+                text);
+  CHECK(text.find("Raise alt_m by 0.55 m") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "deep" / "log.csv"));
+  // 1.0 m up: the wheels 0.05 m in, about where the weight puts them: a start like any.
+  CHECK(run_aeroworks(start_at("238.0").string() + " --fast --duration 2 --out " +
+                      (dir / "static").string()) == 0);
 }
 
 TEST_CASE(

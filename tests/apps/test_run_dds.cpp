@@ -35,16 +35,8 @@ const std::string loopback_xml = (source / "data/dds/loopback.xml").string();
 // cruise.yaml without its expect limits, beside the run's output: an outside pilot who
 // rolls the aircraft is not a failed cruise. Its file paths point back into data/.
 std::filesystem::path free_cruise(const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
-  std::ifstream in(source / "data/scenarios/cruise.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  text.erase(text.find("expect:"));
-  for (std::size_t at; (at = text.find("../")) != std::string::npos;) {
-    text.replace(at, 3, (source / "data").string() + "/");
-  }
-  const auto file = dir / "free-cruise.yaml";
-  std::ofstream(file) << text;
-  return file;
+  return scenario_copy("cruise.yaml", dir / "free-cruise.yaml",
+                       [](std::string& text) { text.erase(text.find("expect:")); });
 }
 
 // scenario: a file name in data/scenarios, or a path.
