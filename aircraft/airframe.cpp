@@ -215,7 +215,7 @@ void Airframe::roots(const FlightCondition& condition, std::span<const double> x
                      std::span<double> g) const {
   if (!p_.gear) return;
   for (std::size_t i = 0; i < p_.gear->points.size(); ++i) {
-    g[i] = contact_height_m(*p_.gear, p_.gear->points[i], condition, p_.cg_m, rolled_distance(x));
+    g[i] = contact_root_m(*p_.gear, p_.gear->points[i], condition, p_.cg_m, rolled_distance(x));
   }
 }
 

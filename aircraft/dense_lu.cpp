@@ -2,10 +2,11 @@
 
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <Eigen/LU>
-
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace aw::aircraft {
 
@@ -47,11 +48,14 @@ void use_contiguous_ops(SUNMatrix m) {
   m->ops->clone = clone_contiguous;
 }
 
+// The factors of P M = L U in one column-major array, L's unit diagonal implied, and the
+// row swapped with each row k in turn.
 struct LuContent {
-  explicit LuContent(sunindextype size) : n(size), lu(size), rhs(size) {}
-  Eigen::Index n;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  Eigen::VectorXd rhs;  // for a solve whose x and b are one vector
+  explicit LuContent(sunindextype size)
+      : n(size), lu(static_cast<std::size_t>(size * size)), swap(static_cast<std::size_t>(size)) {}
+  sunindextype n;
+  std::vector<double> lu;
+  std::vector<sunindextype> swap;
   int last_flag = SUNLS_SUCCESS;
 };
 
@@ -72,32 +76,74 @@ int lu_initialize(SUNLinearSolver s) {
   return SUNLS_SUCCESS;
 }
 
+// Gaussian elimination with partial pivoting (Golub & Van Loan, Algorithm 3.4.1), the
+// outer-product form: each column's multipliers, then a rank-one update of the trailing
+// block, its inner loop down a contiguous column. For the few tens of states here a
+// blocked LU (Eigen's, LAPACK's) spends more on its blocking than on the arithmetic.
+bool factor(LuContent& c) {
+  const sunindextype n = c.n;
+  double* a = c.lu.data();
+  for (sunindextype k = 0; k < n; ++k) {
+    double* col_k = a + k * n;
+    sunindextype p = k;
+    for (sunindextype i = k + 1; i < n; ++i) {
+      if (std::abs(col_k[i]) > std::abs(col_k[p])) p = i;
+    }
+    c.swap[static_cast<std::size_t>(k)] = p;
+    if (col_k[p] == 0.0) return false;
+    if (p != k) {
+      for (sunindextype j = 0; j < n; ++j) std::swap(a[j * n + k], a[j * n + p]);
+    }
+    const double inverse_pivot = 1.0 / col_k[k];
+    for (sunindextype i = k + 1; i < n; ++i) col_k[i] *= inverse_pivot;
+    for (sunindextype j = k + 1; j < n; ++j) {
+      double* col_j = a + j * n;
+      const double u_kj = col_j[k];
+      if (u_kj == 0.0) continue;
+      for (sunindextype i = k + 1; i < n; ++i) col_j[i] -= col_k[i] * u_kj;
+    }
+  }
+  return true;
+}
+
 int lu_setup(SUNLinearSolver s, SUNMatrix a) {
   LuContent& c = content(s);
   if (a == nullptr || SUNMatGetID(a) != SUNMATRIX_DENSE || SM_ROWS_D(a) != c.n ||
       SM_COLUMNS_D(a) != c.n) {
     return c.last_flag = SUNLS_ILL_INPUT;
   }
-  const Eigen::Map<const Eigen::MatrixXd> m(SM_DATA_D(a), c.n, c.n);
-  if (!m.allFinite()) return c.last_flag = SUNLS_LUFACT_FAIL;
-  c.lu.compute(m);
-  const auto pivots = c.lu.matrixLU().diagonal();
-  for (Eigen::Index k = 0; k < c.n; ++k) {
-    if (pivots[k] == 0.0) return c.last_flag = SUNLS_LUFACT_FAIL;
+  const double* m = SM_DATA_D(a);
+  const std::size_t size = c.lu.size();
+  for (std::size_t k = 0; k < size; ++k) {
+    if (!std::isfinite(m[k])) return c.last_flag = SUNLS_LUFACT_FAIL;
   }
-  return c.last_flag = SUNLS_SUCCESS;
+  std::copy_n(m, size, c.lu.data());
+  return c.last_flag = factor(c) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
 
+// x = U^-1 L^-1 P b: the row swaps, then forward and back substitution by columns.
 int lu_solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
   LuContent& c = content(s);
   if (N_VGetLength(x) != c.n || N_VGetLength(b) != c.n) return c.last_flag = SUNLS_ILL_INPUT;
-  Eigen::Map<Eigen::VectorXd> xm(N_VGetArrayPointer(x), c.n);
-  const Eigen::Map<const Eigen::VectorXd> bm(N_VGetArrayPointer(b), c.n);
-  if (xm.data() == bm.data()) {
-    c.rhs = bm;
-    xm = c.lu.solve(c.rhs);
-  } else {
-    xm = c.lu.solve(bm);
+  const sunindextype n = c.n;
+  const double* a = c.lu.data();
+  double* y = N_VGetArrayPointer(x);
+  const double* rhs = N_VGetArrayPointer(b);
+  if (y != rhs) std::copy_n(rhs, n, y);
+  for (sunindextype k = 0; k < n; ++k) {
+    const sunindextype p = c.swap[static_cast<std::size_t>(k)];
+    if (p != k) std::swap(y[k], y[p]);
+  }
+  for (sunindextype k = 0; k < n; ++k) {
+    const double* col_k = a + k * n;
+    const double y_k = y[k];
+    for (sunindextype i = k + 1; i < n; ++i) y[i] -= col_k[i] * y_k;
+  }
+  for (sunindextype k = n; k-- > 0;) {
+    const double* col_k = a + k * n;
+    y[k] /= col_k[k];
+    const double y_k = y[k];
+    for (sunindextype i = 0; i < k; ++i) y[i] -= col_k[i] * y_k;
   }
   return c.last_flag = SUNLS_SUCCESS;
 }

@@ -92,6 +92,8 @@ class ForceModel {
 
   // Root functions the integrator should watch (e.g. a wheel touching the ground), so the
   // step lands on the event instead of stepping over it. Values change sign at the event.
+  // They see the condition's geometry, kinematics and heights; its air data are left at
+  // their defaults (the integrator evaluates roots at every step, and none needs them).
   virtual std::size_t root_count() const { return 0; }
   virtual void roots(const FlightCondition& /*condition*/, std::span<const double> /*x*/,
                      std::span<double> /*g*/) const {}

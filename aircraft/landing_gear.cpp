@@ -30,6 +30,13 @@ double contact_height_m(const GearParams& p, const ContactPoint& c, const Flight
   return fc.height_agl_m - r_n.z() - ground;
 }
 
+double contact_root_m(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
+                      const Eigen::Vector3d& cg_m, double rolled_distance_m) {
+  const double h_flat = fc.height_agl_m - (fc.r_nb * (c.position_m - cg_m)).z();
+  if (h_flat >= 2.0 * p.runway.roughness_amplitude_m) return h_flat;
+  return h_flat - runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
+}
+
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
                        const Eigen::Vector3d& cg_m, double rolled_distance_m) {
   GearOutput out;

@@ -72,6 +72,12 @@ double runway_roughness_m(const RunwayParams& r, double distance_m);
 double contact_height_m(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
                         const Eigen::Vector3d& cg_m, double rolled_distance_m);
 
+// contact_height_m's sign, for the integrator's root functions: near the runway the height
+// itself; higher above the flat runway than twice the tallest bump (the profile never
+// exceeds its amplitude), the height above the flat runway, with no profile evaluated.
+double contact_root_m(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
+                      const Eigen::Vector3d& cg_m, double rolled_distance_m);
+
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
                        const Eigen::Vector3d& cg_m, double rolled_distance_m);
 

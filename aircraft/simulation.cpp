@@ -173,7 +173,7 @@ CvodeMemory Simulation::make_integrator(bool adams) {
         check_ptr(SUNNonlinSol_FixedPoint(y_.get(), 0, context_.get()), "SUNNonlinSol_FixedPoint"));
     check(CVodeSetNonlinearSolver(mem, nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
   } else {
-    // Contiguous copies and Eigen's LU: see dense_lu.hpp.
+    // Contiguous copies and an unblocked LU: see dense_lu.hpp.
     matrix_ = make_dense_matrix(n, context_.get());
     linear_solver_ = make_dense_lu_solver(n, context_.get());
     check(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
@@ -289,8 +289,9 @@ void Simulation::root_values(double t_s, std::span<const double> x, std::span<do
     g[0] = height_above_ground_m(params_, env_, body);
     return;
   }
-  // One flight condition serves both: its height above ground is the impact root.
-  const FlightCondition c = flight_condition(params_, env_, t_s, body, true);
+  // One flight condition serves both: its height above ground is the impact root. The
+  // roots are geometry: no air data.
+  const FlightCondition c = flight_condition(params_, env_, t_s, body, false);
   g[0] = c.height_agl_m;
   forces_->roots(c, x.subspan(rigid_body_state_size), g.subspan(1));
 }

@@ -145,6 +145,33 @@ TEST_CASE("a rough runway lifts and lowers the contact along the rolled distance
   CHECK(hi - lo > 0.015);
 }
 
+TEST_CASE("on a rough runway the contact's root has its height's sign, and is the height near it") {
+  GearParams g = c172_gear();
+  g.runway.roughness_amplitude_m = 0.01;
+  g.runway.roughness_wavelength_m = 8.0;
+  const ContactPoint& main = g.points.at(1);
+  const double touch = main.position_m.z();  // CG height at which it meets the flat runway
+  int near = 0, far = 0;
+  for (double dh = -0.05; dh <= 0.05; dh += 0.0011) {
+    for (double s = 0.0; s < 16.0; s += 0.37) {
+      const FlightCondition fc = level_at(touch + dh);
+      const double h = contact_height_m(g, main, fc, Eigen::Vector3d::Zero(), s);
+      const double root = contact_root_m(g, main, fc, Eigen::Vector3d::Zero(), s);
+      CAPTURE(dh);
+      CAPTURE(s);
+      CHECK((root > 0.0) == (h > 0.0));
+      if (dh < 0.02) {
+        CHECK(root == h);  // within twice the amplitude: the height itself
+        ++near;
+      } else {
+        ++far;
+      }
+    }
+  }
+  CHECK(near > 0);
+  CHECK(far > 0);
+}
+
 TEST_CASE("bad gear data names file, line and key") {
   const std::string head = "slip_speed_mps: 0.05\ncontacts:\n";
   const std::string point =
