@@ -540,7 +540,8 @@ int run(const RunOptions& o) {
   s["frames_limited"] = {{"any", lim.limited_frames},
                          {"pose", lim.pose_limited_frames},
                          {"rate", lim.rate_limited_frames},
-                         {"rejected", lim.rejected_frames}};
+                         {"rejected", lim.rejected_frames},
+                         {"abrupt_stops", lim.abrupt_stops}};
   s["max_actuator_speed"] = max_speed;
   s["max_actuator_speed_unit"] =
       sim.setup().geometry.type == platform::ActuatorType::rotary_servo ? "rad/s" : "m/s";

@@ -116,7 +116,7 @@ Simulator::Simulator(RunSetup setup)
   }
   limiter_.velocities = {};
   limiter_.frames = limiter_.limited_frames = limiter_.pose_limited_frames = 0;
-  limiter_.rate_limited_frames = limiter_.rejected_frames = 0;
+  limiter_.rate_limited_frames = limiter_.rejected_frames = limiter_.abrupt_stops = 0;
   limiter_.out_of_range_until_s = -1.0;
   out_.command = c;
 }

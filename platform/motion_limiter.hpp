@@ -11,11 +11,20 @@
 //     by a dt a frame still stops within |q_target - q| (about sqrt(2 a |q_target - q|)):
 //     it stops on a target without limiting one it merely follows, at any frame rate; the
 //     velocity then may change by at most max_acceleration * dt from the last frame's;
-//     positions are finally clamped into the limits, which only ever reduces a step;
+//     the position limits are braked for like a target at rest (the stopping speed of
+//     the distance left to each), so the final clamp into them never cuts a step short;
 //  3. when rate limiting changed anything the commanded pose is recovered by forward
-//     kinematics from the last pose; if that fails, is not feasible, or its own IK does
-//     not give back the commanded actuators, the last command is held. Every command is thus the IK
-//     of a feasible pose, within position limits, and never faster than max_speed.
+//     kinematics from the last pose; it must be feasible and its own IK must give back
+//     the commanded actuators. Whether limited or not, the pose the actuators would come
+//     to rest in, braking as hard as they may from the next frame on, must be feasible
+//     too (forward kinematics again, only when they move by more than a dt^2 a frame, so
+//     a platform at rest or moving slowly pays nothing for it). Otherwise every
+//     actuator brakes as hard as it may now, whose rest pose is the last frame's, already
+//     found feasible: the acceleration bound holds at the edge of the workspace as well.
+//     Only if that braking command's own pose is not feasible (the workspace is not
+//     convex) is the last command held, stopping the actuators in one frame; such holds
+//     are counted (abrupt_stops). Every command is thus the IK of a feasible pose, within
+//     position limits, and never faster than max_speed.
 // The OUT OF RANGE flag (thesis 8.5.5) rises whenever step 1 pulls a request back and
 // stays up for 3 s of frame time; counters record how many frames were limited.
 // dt is clamped to at most 0.1 s; a non-finite or non-positive dt holds the last command.
@@ -45,6 +54,9 @@ struct MotionLimiterState {
   std::int64_t pose_limited_frames = 0;  // pulled back (infeasible or non-finite request)
   std::int64_t rate_limited_frames = 0;  // speed, acceleration or stopping bound was active
   std::int64_t rejected_frames = 0;      // non-finite request or dt
+  // Holds of moving actuators: the only commands that break the acceleration bound (no
+  // feasible braking command was found, or a frame came with no usable dt).
+  std::int64_t abrupt_stops = 0;
 };
 
 struct LimitedCommand {

@@ -90,12 +90,33 @@ TEST_CASE("fuzz: random and extreme requests never give a command outside limits
     const double bad_dt[] = {0.0, -0.025, kNaN, kInf, 1e6};
     std::uniform_int_distribution<int> pick(0, 4);
     CommandChecks checks;
+    // Acceleration beyond the bound, not counted as a stop, at a steady frame rate: the
+    // braking bounds are for one frame length, and a frame of 0.1 s leaves speeds that
+    // frames of 25 ms take a few frames to bring back within them.
+    int unaccounted_jolts = 0;
+    double last_dt = 0.0;
+    int steady_frames = 0;
     for (int frame = 0; frame < 40000; ++frame) {
       const double dt = dt_kind(rng) == 0 ? bad_dt[pick(rng)] : 0.025;
       const PerLeg before = state.positions;
+      const PerLeg v_before = state.velocities;
+      const auto stops_before = state.abrupt_stops;
       const LimitedCommand c = limit_motion(*g, lim, state, random_request(*g, rng), dt);
       checks.check(*g, lim, before, c, std::isfinite(dt) && dt > 0 ? dt : 0.0);
+      if (!(std::isfinite(dt) && dt > 0)) continue;  // a hold: counted when moving
+      steady_frames = dt == last_dt ? steady_frames + 1 : 0;
+      last_dt = dt;
+      if (steady_frames < 20) continue;
+      for (std::size_t i = 0; i < kLegs; ++i) {
+        if (std::abs(c.velocities[i] - v_before[i]) >
+                lim.max_acceleration[i] * dt * (1 + 1e-9) + 1e-12 &&
+            state.abrupt_stops == stops_before) {
+          ++unaccounted_jolts;
+          break;
+        }
+      }
     }
+    CHECK(unaccounted_jolts == 0);
     CHECK(checks.outside_limits == 0);
     CHECK(checks.too_fast == 0);
     CHECK(checks.inconsistent == 0);
@@ -142,6 +163,53 @@ TEST_CASE("servo speed limit holds frame by frame, and the target is reached") {
     for (std::size_t i = 0; i < kLegs; ++i) CHECK(state.positions[i] == doctest::Approx(goal[i]));
     // It cannot have got there faster than at full speed all the way.
     CHECK(frames * dt >= largest_move / g.servos.max_speed_radps);
+  }
+}
+
+TEST_CASE("a fast run into the edge of the workspace brakes within the acceleration bound") {
+  // A request sweeping at 200 deg/s (and 0.5 m/s in surge) far past the edge, then held
+  // there: the pulled-back target stops at the edge while the actuators follow it at
+  // speed. They must brake in time, never harder than the acceleration bound allows, on
+  // feasible poses (the full-size platform then slides on along the edge towards the
+  // request, slowly, as the pull-back from each new pose finds the edge a little further).
+  for (const Geometry* g : {&testing::model(), &testing::full_size()}) {
+    const ActuatorLimits lim = actuator_limits(*g);
+    for (double rate_hz : {40.0, 500.0}) {
+      for (int axis = 0; axis < 3; ++axis) {
+        CAPTURE(g->neutral_height_m);
+        CAPTURE(rate_hz);
+        CAPTURE(axis);
+        const double dt = 1.0 / rate_hz;
+        MotionLimiterState state = initial_limiter_state(*g);
+        int jolts = 0, outside = 0;
+        bool raised = false;
+        for (int k = 0; k * dt < 4.0; ++k) {
+          const double t = std::min(k * dt, 0.5);
+          Pose request = neutral_pose(*g);
+          if (axis == 0) request.roll_rad = 200.0 * deg * t;
+          if (axis == 1) request.pitch_rad = -200.0 * deg * t;
+          if (axis == 2) {
+            request.p_w_m.x() += 0.5 * g->neutral_height_m * t;
+            request.yaw_rad = 200.0 * deg * t;
+          }
+          const PerLeg v_before = state.velocities;
+          const LimitedCommand c = limit_motion(*g, lim, state, request, dt);
+          raised = raised || c.out_of_range;
+          for (std::size_t i = 0; i < kLegs; ++i) {
+            if (std::abs(c.velocities[i] - v_before[i]) >
+                lim.max_acceleration[i] * dt * (1 + 1e-9) + 1e-12) {
+              ++jolts;
+            }
+            if (!(c.positions[i] >= lim.min[i] && c.positions[i] <= lim.max[i])) ++outside;
+          }
+        }
+        CHECK(raised);  // the request did run past the edge
+        CHECK(jolts == 0);
+        CHECK(state.abrupt_stops == 0);
+        CHECK(outside == 0);
+        CHECK(is_feasible(*g, state.pose));
+      }
+    }
   }
 }
 
