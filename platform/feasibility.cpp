@@ -15,6 +15,8 @@ namespace {
 
 // Leg i of an IK solution inside its limits (header comment), NaN failing every test.
 bool leg_within_limits(const Geometry& geometry, const InverseKinematics& ik, std::size_t i) {
+  // The leg, or the servo's rod, rises from its lower end to the platform (W is z down).
+  if (!((ik.platform_w_m[i] - ik.rod_base_w_m[i]).z() < 0.0)) return false;
   if (geometry.type != ActuatorType::rotary_servo) {
     const double l = ik.leg_lengths_m[i];
     return l >= geometry.linear.min_length_m && l <= geometry.linear.max_length_m;
@@ -100,6 +102,11 @@ Pose interpolate(const Pose& from, const Pose& to, double t) {
 
 namespace {
 
+// Two turns: angles up to this far name an attitude in other words (360 deg of roll, or
+// 180 deg of roll, pitch and yaw at once, are the neutral attitude); beyond, an angle is
+// no attitude anyone meant.
+constexpr double max_turns_rad = 4.0 * std::numbers::pi;
+
 Pose clamp_to_box(const Geometry& geometry, const Pose& request) {
   const double bound = reach_bound_m(geometry);
   const Eigen::Vector3d centre = neutral_pose(geometry).p_w_m;
@@ -108,9 +115,26 @@ Pose clamp_to_box(const Geometry& geometry, const Pose& request) {
     p.p_w_m[k] = std::clamp(request.p_w_m[k], centre[k] - bound, centre[k] + bound);
   }
   constexpr double pi = std::numbers::pi;
-  p.roll_rad = std::clamp(request.roll_rad, -pi, pi);
-  p.pitch_rad = std::clamp(request.pitch_rad, -0.5 * pi, 0.5 * pi);
-  p.yaw_rad = std::clamp(request.yaw_rad, -pi, pi);
+  p.roll_rad = request.roll_rad;
+  p.pitch_rad = request.pitch_rad;
+  p.yaw_rad = request.yaw_rad;
+  const double largest =
+      std::max({std::abs(p.roll_rad), std::abs(p.pitch_rad), std::abs(p.yaw_rad)});
+  if (largest > max_turns_rad) {
+    // No attitude anyone meant: cut at the ends of the ranges, and flagged.
+    p.roll_rad = std::clamp(p.roll_rad, -pi, pi);
+    p.pitch_rad = std::clamp(p.pitch_rad, -0.5 * pi, 0.5 * pi);
+    p.yaw_rad = std::clamp(p.yaw_rad, -pi, pi);
+  } else if (std::abs(p.roll_rad) > pi || std::abs(p.pitch_rad) > 0.5 * pi ||
+             std::abs(p.yaw_rad) > pi) {
+    // Angles past roll, yaw in [-pi, pi] and pitch in [-pi/2, pi/2] name a rotation those
+    // ranges also name (a roll of 360 deg is none): the request is that rotation, its
+    // angles read back from the matrix.
+    const Eigen::Matrix3d r = rotation_wb(request);
+    p.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+    p.roll_rad = std::atan2(r(2, 1), r(2, 2));
+    p.yaw_rad = std::atan2(r(1, 0), r(0, 0));
+  }
   return p;
 }
 
@@ -175,8 +199,10 @@ PullBack pull_back_from(const Geometry& geometry, const Pose& start, const Pose&
     return limited_to(neutral_pose(geometry));
   }
   const Pose target = clamp_to_box(geometry, request);
-  const bool clamped = target.p_w_m != request.p_w_m || target.roll_rad != request.roll_rad ||
-                       target.pitch_rad != request.pitch_rad || target.yaw_rad != request.yaw_rad;
+  // The same rotation under other angles is not a limit: a moved centre, or angles cut, is.
+  const bool clamped = target.p_w_m != request.p_w_m ||
+                       std::max({std::abs(request.roll_rad), std::abs(request.pitch_rad),
+                                 std::abs(request.yaw_rad)}) > max_turns_rad;
   // The common case: the request is feasible, and the IK that showed it is the answer's.
   PullBack as_asked{target, {}, false};
   if (!clamped && is_feasible(geometry, target, as_asked.ik)) return as_asked;

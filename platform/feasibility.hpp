@@ -7,15 +7,21 @@
 // vector along the arm tip's direction of motion must be at least kMinServoTransmission
 // (rod and arm at least 11.5 deg from lining up). Where they line up the arm angle
 // solution folds over (|L| = sqrt(M^2 + N^2)): the arm can no longer push the rod, and
-// the closed form's two branches meet.
+// the closed form's two branches meet. Every leg (or servo rod) must also rise from its
+// lower end to the platform: the same leg lengths put the platform mirrored through the
+// base's plane, which the actuators could only reach through the flat singular pose.
 //
 // pull_back never returns the request as it came when it is infeasible: it moves along
 // the straight line in (x, y, z, roll, pitch, yaw) from the last feasible pose towards
 // the request and bisects to the boundary, returning the feasible end: first to the
 // actuator limits, then, only if the Jacobian is ill conditioned there, to the full test.
-// Components beyond any reachable value (1e6 m, a roll of 40 rad) are first clamped to a box that
-// contains the whole workspace, so the bisection always ends at a fine resolution; a request with
-// a NaN or infinity returns the last feasible pose. Units: m, rad.
+// A centre beyond any reachable place (1e6 m) is first clamped to a box that contains the
+// whole workspace, so the bisection always ends at a fine resolution. Angles outside roll,
+// yaw in [-pi, pi] and pitch in [-pi/2, pi/2], up to two turns, are read as the rotation
+// they name, in those ranges, with no limit flagged for it (a roll of 360 deg is the
+// neutral attitude); larger angles (a roll of 40 rad) are cut at the ranges' ends and
+// pulled back. A request with a NaN or infinity returns the last feasible pose.
+// Units: m, rad.
 #pragma once
 
 #include "platform/geometry.hpp"

@@ -1,5 +1,7 @@
 #include "platform/geometry.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -30,6 +32,20 @@ Joints read_joints(const YamlMap& ring) {
     for (std::size_t i = 0; i < kLegs; ++i) {
       const double theta = units::from_deg(angles[i]);
       joints[i] = Eigen::Vector3d(radius * std::cos(theta), radius * std::sin(theta), z);
+    }
+  }
+  // Two joints in one place (two balls, or two servo shafts) cannot be built, and make
+  // the mechanism singular everywhere. 5 mm is under any joint's own size; the shipped
+  // platforms' closest pairs are 31 mm apart.
+  constexpr double min_spacing_m = 0.005;
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    for (std::size_t k = i + 1; k < kLegs; ++k) {
+      const double d = (joints[i] - joints[k]).norm();
+      if (!(d >= min_spacing_m)) {
+        ring.fail(
+            fmt::format("joints {} and {} are {:.4g} mm apart; two joints need at least {:g} mm", i,
+                        k, d * 1e3, min_spacing_m * 1e3));
+      }
     }
   }
   ring.finish();

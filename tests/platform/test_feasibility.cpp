@@ -157,3 +157,65 @@ TEST_CASE("a servo whose rod lines up with its arm is not feasible, inside its a
       g.servos.rod_length_m * (std::cos(0.5236) * arm.normalized() + std::sin(0.5236) * up);
   CHECK(within_limits(g, ik));
 }
+
+TEST_CASE("the platform mirrored through the base's plane has the same legs but is not feasible") {
+  // The full-size base and platform joints each lie in a plane, so a translation mirrors
+  // the neutral platform's joints through the base's plane: every leg keeps its length
+  // and points down instead of up.
+  const Geometry& g = testing::full_size();
+  const double base_z = g.base_w_m[0].z();
+  const double joint_z = g.platform_b_m[0].z();
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    REQUIRE(g.base_w_m[i].z() == doctest::Approx(base_z));
+    REQUIRE(g.platform_b_m[i].z() == doctest::Approx(joint_z));
+  }
+  const Pose neutral = neutral_pose(g);
+  Pose mirrored = neutral;
+  // A_z = p_z + S_z goes to 2 B_z - A_z.
+  mirrored.p_w_m.z() = 2.0 * base_z - 2.0 * joint_z - neutral.p_w_m.z();
+  const InverseKinematics up = inverse_kinematics(g, neutral);
+  const InverseKinematics down = inverse_kinematics(g, mirrored);
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    CHECK(down.leg_lengths_m[i] == doctest::Approx(up.leg_lengths_m[i]));
+    CHECK(down.platform_w_m[i].z() > base_z);  // below the base joints (W is z down)
+  }
+  CHECK(is_feasible(g, neutral));
+  const Feasibility f = assess(g, mirrored);
+  CHECK_FALSE(f.within_limits);
+  CHECK_FALSE(f.feasible());
+  CHECK_FALSE(is_feasible(g, mirrored));
+  // The pull-back from neutral towards it stops on this side of the base.
+  const PullBack r = pull_back(g, neutral, mirrored);
+  CHECK(r.limited);
+  for (std::size_t i = 0; i < kLegs; ++i) CHECK(r.ik.platform_w_m[i].z() < base_z);
+}
+
+TEST_CASE("an attitude given in other angles is that attitude, not a request past the limits") {
+  // 360 deg of roll, or 180 deg of roll, pitch and yaw at once, is the neutral attitude;
+  // 370 deg of roll is 10 deg. The answer must be the same rotation, feasible, and not
+  // flagged as pulled back.
+  using aw::units::deg;
+  for (const Geometry* g : {&testing::model(), &testing::full_size()}) {
+    const Pose neutral = neutral_pose(*g);
+    const double cases[][3] = {{360.0, 0.0, 0.0},    {0.0, 0.0, -360.0}, {180.0, 180.0, 180.0},
+                               {370.0, 0.0, 0.0},    {-355.0, 0.0, 0.0}, {0.0, 360.0, 5.0},
+                               {180.0, 175.0, 180.0}};
+    for (const auto& c : cases) {
+      CAPTURE(c[0]);
+      CAPTURE(c[1]);
+      CAPTURE(c[2]);
+      Pose request = neutral;
+      request.roll_rad = c[0] * deg;
+      request.pitch_rad = c[1] * deg;
+      request.yaw_rad = c[2] * deg;
+      const PullBack r = pull_back(*g, neutral, request);
+      CHECK_FALSE(r.limited);
+      CHECK(is_feasible(*g, r.pose));
+      CHECK(carries_its_ik(*g, r));
+      CHECK((rotation_wb(r.pose) - rotation_wb(request)).norm() < 1e-12);
+      CHECK(std::abs(r.pose.roll_rad) <= 10.0 * deg + 1e-12);
+      CHECK(std::abs(r.pose.pitch_rad) <= 5.0 * deg + 1e-12);
+      CHECK(std::abs(r.pose.yaw_rad) <= 5.0 * deg + 1e-12);
+    }
+  }
+}

@@ -123,6 +123,12 @@ TEST_CASE("bad platform files are rejected with file, line and key") {
       {replaced(replaced(kLinear, "min_length_m: 1.2", "min_length_m: 0.2"), "max_length_m: 1.6",
                 "max_length_m: 0.3"),
        "rig.yaml:10: actuator: leg 0 cannot reach its upper joint"},
+      // Two upper joints in one place (110 deg twice), or two base joints 1 mm apart
+      // (2 sin(0.0287 deg) m on the 1 m ring).
+      {replaced(kLinear, "[-50, 50, 70, 170, 190, 290]", "[-50, 50, 110, 110, 190, 290]"),
+       "rig.yaml:7: platform: joints 2 and 3 are 0 mm apart; two joints need at least 5 mm"},
+      {replaced(kLinear, "[-10, 10, 110, 130, 230, 250]", "[-10, 10, 110, 110.0573, 230, 250]"),
+       "rig.yaml:4: base: joints 2 and 3 are 1 mm apart"},
       // Every leg vertical: the platform can slide and turn freely, the Jacobian is singular.
       {replaced(kLinear, "[-50, 50, 70, 170, 190, 290]", "[-10, 10, 110, 130, 230, 250]"),
        "the neutral pose is not feasible"},
