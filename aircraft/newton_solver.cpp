@@ -110,6 +110,8 @@ NewtonResult solve_newton(const Residual& residual, const Eigen::VectorXd& x0,
   // residual cannot be evaluated, which is as far from a root as can be.
   if (flag == KIN_FIRST_SYSFUNC_ERR) r.residual_norm = std::numeric_limits<double>::infinity();
   r.converged = flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK;
+  r.evaluation_failed =
+      flag == KIN_FIRST_SYSFUNC_ERR || flag == KIN_REPTD_SYSFUNC_ERR || flag == KIN_SYSFUNC_FAIL;
   r.message = data.error.empty() ? describe(flag) : "the residual threw: " + data.error;
   // A stalled step is a success only when the residual is in fact small.
   if (flag == KIN_STEP_LT_STPTOL && r.residual_norm <= 100.0 * options.residual_tolerance) {

@@ -25,8 +25,9 @@ struct NewtonResult {
   bool converged = false;
   long iterations = 0;
   long residual_evaluations = 0;
-  double residual_norm = 0.0;  // scaled max-norm of F at x
-  std::string message;         // why it stopped, in words
+  double residual_norm = 0.0;      // scaled max-norm of F at x
+  std::string message;             // why it stopped, in words
+  bool evaluation_failed = false;  // it stopped because the residual could not be evaluated
 };
 
 using Residual = std::function<bool(const Eigen::VectorXd& x, Eigen::VectorXd& f)>;

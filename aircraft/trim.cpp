@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -43,6 +44,35 @@ bool within_travel(const ControlInputs& u, double margin) {
   return u.throttle >= -margin && u.throttle <= 1.0 + margin &&
          std::abs(u.elevator) <= 1.0 + margin && std::abs(u.aileron) <= 1.0 + margin &&
          std::abs(u.rudder) <= 1.0 + margin;
+}
+
+// The first control beyond its travel (give or take margin) and its value, in words; empty
+// if none is.
+std::string beyond_travel(const ControlInputs& u, double margin) {
+  const struct {
+    const char* name;
+    double value, lo;
+  } controls[] = {{"throttle", u.throttle, 0.0},
+                  {"elevator", u.elevator, -1.0},
+                  {"aileron", u.aileron, -1.0},
+                  {"rudder", u.rudder, -1.0}};
+  for (const auto& c : controls) {
+    if (!(c.value >= c.lo - margin && c.value <= 1.0 + margin)) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s %.4g (travel [%g, 1])", c.name, c.value, c.lo);
+      return buf;
+    }
+  }
+  return {};
+}
+
+// The controls within their travel: where the force model clamps them anyway.
+ControlInputs clamped_to_travel(ControlInputs u) {
+  u.throttle = std::clamp(u.throttle, 0.0, 1.0);
+  u.elevator = std::clamp(u.elevator, -1.0, 1.0);
+  u.aileron = std::clamp(u.aileron, -1.0, 1.0);
+  u.rudder = std::clamp(u.rudder, -1.0, 1.0);
+  return u;
 }
 
 // Points of the gear pressed into the ground: a flight trim there is not a flight.
@@ -241,6 +271,8 @@ void fill_report(const Aircraft& aircraft, const Environment& env, const TrimTar
   const FlightCondition& fc = e.motion.condition;
   std::vector<double> xdot(e.model_x.size(), 0.0);
   r.qbar_pa = 0.5 * fc.air.density_kgpm3 * fc.v_air_b_mps.squaredNorm();
+  // At rest (or creeping) the forces are ~0 N and the coefficients a ratio of rounding.
+  r.cl = r.cd = r.cm_cg = std::numeric_limits<double>::quiet_NaN();
   if (airframe == nullptr) return;
   const AirframeOutputs out = airframe->outputs(fc, r.controls, e.model_x, xdot);
   const double a = r.alpha_rad, b = r.beta_rad;
@@ -254,7 +286,7 @@ void fill_report(const Aircraft& aircraft, const Environment& env, const TrimTar
   for (double thrust : out.thrust_n) r.thrust_n += thrust;
   const ReferenceGeometry& ref = airframe->params().aero.reference;
   const double qs = r.qbar_pa * ref.wing_area_m2;
-  if (qs > 0.0) {
+  if (r.qbar_pa >= kMinCoefficientQbarPa && qs > 0.0) {
     r.cl = r.lift_n / qs;
     r.cd = r.drag_n / qs;
     r.cm_cg = out.total.moment_b_nm.y() / (qs * ref.chord_m);
@@ -292,54 +324,103 @@ std::string quantity_text(double v, const char* unit) {
   return buf;
 }
 
-// Names the limit that stops a failed trim, from where the search ended.
+// The load factor (lift over weight) a manoeuvre needs: 1/cos(phi) in a level coordinated
+// turn, cos(gamma) + V theta_dot / g in a pull-up, cos(gamma) otherwise.
+double needed_load_factor(const TrimTarget& t) {
+  constexpr double g = 9.80665;
+  if (t.kind == TrimKind::turn) return std::hypot(1.0, t.turn_rate_radps * t.airspeed_mps / g);
+  if (t.kind == TrimKind::pull_up)
+    return std::cos(t.gamma_rad) + t.airspeed_mps * t.pull_up_radps / g;
+  return std::cos(t.gamma_rad);
+}
+
+// The largest load factor the wing and full thrust give at this speed: lift plus the
+// thrust's share normal to the flight path, from -4 to 30 deg of angle of attack.
+double greatest_load_factor(const Aircraft& aircraft, const Airframe& airframe,
+                            const Environment& env, const TrimTarget& t, Candidate c) {
+  c.controls.throttle = 1.0;
+  double best = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 34; ++k) {
+    c.alpha = (-4.0 + k) * units::deg;
+    c.theta = c.alpha + t.gamma_rad;
+    const Evaluated e = evaluate(aircraft, env, t, c);
+    std::vector<double> xdot(e.model_x.size(), 0.0);
+    const AirframeOutputs out = airframe.outputs(e.motion.condition, c.controls, e.model_x, xdot);
+    const Eigen::Vector3d z_w(-std::sin(c.alpha), 0.0, std::cos(c.alpha));
+    double thrust = 0.0;
+    for (double f : out.thrust_n) thrust += f;
+    const double normal = -out.aero.force_b_n.dot(z_w) + thrust * std::sin(c.alpha);
+    if (std::isfinite(normal)) best = std::max(best, normal);
+  }
+  return best / (aircraft.params.mass.mass_kg * 9.80665);
+}
+
+// Names the limit that stops a failed trim, from where the search ended; why is the
+// solver's own reason, residual its scaled residual there.
 std::string explain_failure(const Aircraft& aircraft, const Environment& env, const TrimTarget& t,
-                            const Candidate& c, const std::string& why) {
+                            const Candidate& c, const std::string& why, double residual) {
+  char residual_text[48];
+  std::snprintf(residual_text, sizeof residual_text, "; scaled residual %.2g remains", residual);
+  const std::string newton = "Newton did not converge: " + why + residual_text;
   if (t.kind == TrimKind::ground) {
     if (std::abs(c.creep_mps) > 0.5) {
       return "the wheels' friction cannot hold the thrust at throttle " +
              quantity_text(c.controls.throttle, "(set the brakes or reduce power)") + " (" + why +
              ")";
     }
-    return "no resting attitude on the gear (" + why + ")";
+    return "no resting attitude on the gear (" + newton + ")";
   }
   const std::string speed = quantity_text(t.airspeed_mps, "m/s");
   const bool stalled = past_maximum_lift(aircraft, env, t, c);
   const auto at_limit = [](double x, double lo, double hi) {
     return x <= lo + 1e-6 || x >= hi - 1e-6;
   };
-  std::string what;
   if (const Evaluated e = evaluate(aircraft, env, t, c);
       gear_points_on_ground(aircraft, e.motion.condition) > 0) {
     return "the gear touches the ground at " + quantity_text(t.altitude_m, "m") + " (ground at " +
            quantity_text(t.ground_elevation_m, "m") + "): a flight trim needs height (" + why + ")";
   }
+  // A turn or pull-up may need more lift than the wing (and the thrust) can give at any
+  // angle of attack: then neither power nor the controls are the limit.
+  if (const auto* airframe = dynamic_cast<const Airframe*>(aircraft.forces.get());
+      airframe && (t.kind == TrimKind::turn || t.kind == TrimKind::pull_up)) {
+    const double needed = needed_load_factor(t);
+    const double greatest = greatest_load_factor(aircraft, *airframe, env, t, c);
+    if (greatest < needed) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "this %s needs a load factor of %.3g g, and the wing gives at most %.3g g "
+                    "at %s",
+                    t.kind == TrimKind::turn ? "turn" : "pull-up", needed, greatest, speed.c_str());
+      return buf + std::string(" (") + why + ")";
+    }
+  }
+  std::string what;
   if (!t.throttle) {
     // Where the solver stopped says little about why: the same flight at full and at idle
-    // power (gamma then free) says whether the power runs out.
+    // power (gamma then free) says whether the power runs out, and at which end.
     TrimTarget full = t;
     full.throttle = 1.0;
     const TrimResult at_full = trim(aircraft, full);
-    if (!at_full.converged) {
-      what = "throttle saturates at 1.0: " + speed +
-             (stalled || at_full.message.find("stall") != std::string::npos
-                  ? " is below the power-on stall speed"
-                  : " cannot be flown at full power either");
-    } else if (at_full.gamma_rad < t.gamma_rad) {
+    std::optional<TrimResult> at_idle;
+    if (!(at_full.converged && at_full.gamma_rad < t.gamma_rad)) {
+      TrimTarget idle = t;
+      idle.throttle = 0.0;
+      at_idle = trim(aircraft, idle);
+    }
+    if (at_full.converged && at_full.gamma_rad < t.gamma_rad) {
       char buf[96];
       std::snprintf(buf, sizeof buf, " needs more power than is available (full power: %.2f deg)",
                     at_full.gamma_rad / units::deg);
       what = "throttle saturates at 1.0: " + speed + buf;
-    } else {
-      TrimTarget idle = t;
-      idle.throttle = 0.0;
-      const TrimResult at_idle = trim(aircraft, idle);
-      if (at_idle.converged && at_idle.gamma_rad > t.gamma_rad) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, " (idle: %.2f deg)", at_idle.gamma_rad / units::deg);
-        what = "throttle saturates at 0.0: the drag at " + speed +
-               " cannot hold this flight-path angle" + buf;
-      }
+    } else if (at_idle && at_idle->converged && at_idle->gamma_rad > t.gamma_rad) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " (idle: %.2f deg)", at_idle->gamma_rad / units::deg);
+      what = "throttle saturates at 0.0: the drag at " + speed +
+             " cannot hold this flight-path angle" + buf;
+    } else if (!at_full.converged &&
+               (stalled || at_full.message.find("stall") != std::string::npos)) {
+      what = "throttle saturates at 1.0: " + speed + " is below the power-on stall speed";
     }
   }
   if (!what.empty()) {
@@ -351,7 +432,7 @@ std::string explain_failure(const Aircraft& aircraft, const Environment& env, co
   } else if (at_limit(c.controls.aileron, -1.0, 1.0) || at_limit(c.controls.rudder, -1.0, 1.0)) {
     what = "the lateral controls reach their limits";
   }
-  return what.empty() ? why : what + " (" + why + ")";
+  return what.empty() ? newton : what + " (" + why + ")";
 }
 
 // A first guess: the lift coefficient level flight needs, at a nominal lift slope.
@@ -441,6 +522,19 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
   if (!(target.airspeed_mps > 0.0) && target.kind != TrimKind::ground) {
     throw std::invalid_argument("trim: airspeed must be positive");
   }
+  // Without forces nothing balances the weight; without gear nothing carries it at rest.
+  const auto* airframe = dynamic_cast<const Airframe*>(aircraft.forces.get());
+  if (!aircraft.forces ||
+      (target.kind == TrimKind::ground && airframe && !airframe->params().gear)) {
+    TrimResult r;
+    r.message = !aircraft.forces ? "the aircraft has no force model (no aerodynamics, propulsion "
+                                   "or gear in its data file): nothing balances its weight"
+                                 : "the aircraft has no landing gear (no gear section in its data "
+                                   "file): it cannot rest on the ground";
+    r.residual_norm = std::numeric_limits<double>::infinity();
+    r.cl = r.cd = r.cm_cg = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
   const Environment env = trim_environment(target);
   const Formulation f = formulate(target);
   Candidate base = first_guess(aircraft, env, target);
@@ -460,12 +554,14 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
     x_scale[i] = typical(f.unknowns[static_cast<std::size_t>(i)]);
     f_scale[i] = typical_residual(static_cast<std::size_t>(i), f, target);
   }
+  std::string refused;  // why the residual last refused a point
   const Residual residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
     const Candidate c = from_vector(f, base, x);
     // An aircraft resting on its wheels is within a few degrees of level; attitudes far
     // from that (standing on the nose or a wing tip) are other equilibria of the contact
     // model, kept out of the search as points it may not step to.
     if (target.kind == TrimKind::ground && (std::abs(c.theta) > 0.35 || std::abs(c.phi) > 0.35)) {
+      refused = "the steps leave the attitudes (within 20 deg of level) of an aircraft at rest";
       return false;
     }
     // Beyond a control's travel the force model clamps it, the residual stops changing
@@ -473,19 +569,34 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
     // search shortens a Newton step that would leave the travel (a trim at 0.77 throttle
     // from a start at 0.5 may first step past full throttle).
     if (target.kind != TrimKind::ground && !within_travel(c.controls, kTravelMargin)) {
+      refused =
+          "the steps take a control beyond its travel: " + beyond_travel(c.controls, kTravelMargin);
       return false;
     }
     const Evaluated e = evaluate(aircraft, env, target, c);
-    if (target.kind != TrimKind::ground && gear_points_on_ground(aircraft, e.motion.condition) > 0)
+    if (target.kind != TrimKind::ground &&
+        gear_points_on_ground(aircraft, e.motion.condition) > 0) {
+      refused = "the steps put the gear into the ground";
       return false;
+    }
     residuals(f, target, e, r);
-    return r.allFinite();
+    if (!r.allFinite()) {
+      refused = "the accelerations are not finite there (the model's data end)";
+      return false;
+    }
+    return true;
   };
   NewtonOptions options;
   options.residual_tolerance = 1e-9;
   const NewtonResult solved = solve_newton(residual, to_vector(f, base), x_scale, f_scale, options);
 
-  const Candidate c = from_vector(f, base, solved.x);
+  Candidate c = from_vector(f, base, solved.x);
+  // Controls beyond their travel are not an equilibrium the aircraft can fly.
+  const bool within_limits = within_travel(c.controls, 1e-9);
+  const std::string beyond = beyond_travel(c.controls, 1e-9);
+  // Newton may end up to kTravelMargin beyond the travel; the force model clamps the
+  // controls there, and so does the report.
+  c.controls = clamped_to_travel(c.controls);
   TrimResult r;
   r.iterations = solved.iterations;
   r.residual_norm = solved.residual_norm;
@@ -494,19 +605,21 @@ TrimResult trim(const Aircraft& aircraft, const TrimTarget& target,
   r.theta_rad = c.theta;
   r.phi_rad = c.phi;
   r.controls = c.controls;
-  // Controls beyond their travel are not an equilibrium the aircraft can fly.
-  const bool within_limits = within_travel(c.controls, 1e-9);
   // Near the root the finite-difference Jacobian meets the model's rounding (gear contact,
   // table kinks), and the line search may stall there: a residual this small is an
   // equilibrium all the same (1e-6 of the scale is 1e-7 m/s^2).
   const double accept = target.kind == TrimKind::ground ? 1e-5 : 1e-7;
   r.converged = (solved.converged || solved.residual_norm <= accept) && within_limits;
-  r.message =
-      r.converged
-          ? (solved.converged ? solved.message
-                              : std::string("converged: residual below the acceptance level"))
-          : explain_failure(aircraft, env, target, c,
-                            within_limits ? solved.message : "controls beyond their travel");
+  std::string why = solved.message;
+  if (!within_limits) {
+    why = "it ends with a control beyond its travel: " + beyond;
+  } else if (solved.evaluation_failed && !refused.empty()) {
+    why += ": " + refused;
+  }
+  r.message = r.converged ? (solved.converged
+                                 ? solved.message
+                                 : std::string("converged: residual below the acceptance level"))
+                          : explain_failure(aircraft, env, target, c, why, solved.residual_norm);
   const Evaluated e = evaluate(aircraft, env, target, c);
   r.initial = e.ic;
   r.state = e.state;

@@ -46,6 +46,9 @@ struct TrimTarget {
   double brake_left = 1.0, brake_right = 1.0;  // ground trims: the brakes as set
 };
 
+// Below this dynamic pressure (1 Pa: 1.3 m/s at sea level) a trim reports no coefficients.
+inline constexpr double kMinCoefficientQbarPa = 1.0;
+
 struct TrimResult {
   bool converged = false;
   std::string message;  // the reason in words; names the limit that stopped a failed trim
@@ -60,6 +63,8 @@ struct TrimResult {
 
   // Equilibrium report (thesis 6.3.2): wind-axis lift and drag, coefficients on the
   // reference area, pitching-moment coefficient about the CG (zero at trim), total thrust.
+  // The coefficients are NaN where the dynamic pressure is below kMinCoefficientQbarPa (at
+  // rest on the ground, or without an airframe): there they are ratios of rounding errors.
   double thrust_n = 0.0, lift_n = 0.0, drag_n = 0.0, side_force_n = 0.0;
   double cl = 0.0, cd = 0.0, cm_cg = 0.0, qbar_pa = 0.0;
   double elevator_rad = 0.0, aileron_rad = 0.0, rudder_rad = 0.0;  // surface deflections

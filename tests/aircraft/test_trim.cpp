@@ -303,3 +303,63 @@ TEST_CASE("the SportStar with flaps trims at 1.2 times its flap stall speed") {
           doctest::Approx(weight / std::cos(phi)).epsilon(0.015));
   }
 }
+
+TEST_CASE("a descent steeper than the idle glide fails at idle with its controls in travel") {
+  const Aircraft a = f16();
+  TrimTarget target;
+  target.airspeed_mps = 150.0;
+  target.altitude_m = 0.0;
+  target.gamma_rad = -8.0 * units::deg;
+  // At idle the F-16 glides shallower than -8 deg at 150 m/s: the limit is idle power.
+  TrimTarget idle = target;
+  idle.throttle = 0.0;
+  const TrimResult at_idle = trim(a, idle);
+  REQUIRE_MESSAGE(at_idle.converged, at_idle.message);
+  REQUIRE(at_idle.gamma_rad > target.gamma_rad);
+  const TrimResult r = trim(a, target);
+  CHECK_FALSE(r.converged);
+  CHECK_MESSAGE(r.message.find("throttle saturates at 0.0") != std::string::npos, r.message);
+  CHECK_MESSAGE(r.message.find("idle: ") != std::string::npos, r.message);
+  CHECK(r.controls.throttle >= 0.0);
+  CHECK(r.controls.throttle <= 1.0);
+  CHECK(std::abs(r.controls.elevator) <= 1.0);
+}
+
+TEST_CASE("a pull-up needing more lift than the wing gives names the load factor") {
+  const Aircraft a = f16();
+  TrimTarget target;
+  target.kind = TrimKind::pull_up;
+  target.airspeed_mps = 150.0;
+  target.altitude_m = 1000.0;
+  target.pull_up_radps = 30.0 * units::deg;  // n = 1 + V q / g = 9.01 g
+  const TrimResult r = trim(a, target);
+  CHECK_FALSE(r.converged);
+  CHECK_MESSAGE(r.message.find("load factor of 9.01 g") != std::string::npos, r.message);
+  CHECK_MESSAGE(r.message.find("throttle saturates") == std::string::npos, r.message);
+}
+
+TEST_CASE("a trim without forces, or on the ground without gear, says what is missing") {
+  const Aircraft body = load_aircraft(AW_SOURCE_DIR "/data/aircraft/rigid-body.yaml");
+  REQUIRE(body.forces == nullptr);
+  TrimTarget target;
+  const TrimResult r = trim(body, target);
+  CHECK_FALSE(r.converged);
+  CHECK_MESSAGE(r.message.find("no force model") != std::string::npos, r.message);
+  const Aircraft a = f16();
+  target.kind = TrimKind::ground;
+  const TrimResult ground = trim(a, target);
+  CHECK_FALSE(ground.converged);
+  CHECK_MESSAGE(ground.message.find("no landing gear") != std::string::npos, ground.message);
+}
+
+TEST_CASE("at rest on the gear the trim reports no aerodynamic coefficients") {
+  const Aircraft c172 = load_aircraft(AW_SOURCE_DIR "/data/aircraft/c172p.yaml");
+  TrimTarget target;
+  target.kind = TrimKind::ground;
+  const TrimResult r = trim(c172, target);
+  REQUIRE_MESSAGE(r.converged, r.message);
+  CHECK(r.qbar_pa < kMinCoefficientQbarPa);
+  CHECK(std::isnan(r.cl));
+  CHECK(std::isnan(r.cd));
+  CHECK(std::isnan(r.cm_cg));
+}

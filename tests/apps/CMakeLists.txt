@@ -42,6 +42,36 @@ foreach(case IN ITEMS
     PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
 endforeach()
 
+# A failed trim names what failed, and reports controls within their travel. At idle the
+# F-16 glides at -6.2 deg at 150 m/s (--throttle 0), so -8 deg is beyond idle, not full power;
+# a 100 deg/s pull-up at 150 m/s needs 1 + V q / g = 27.7 g.
+function(aw_trim_failure_test name aircraft args expected)
+  add_test(NAME "apps: trim ${name}"
+    COMMAND sh -c "\"$<TARGET_FILE:aeroworks>\" trim --aircraft ${aircraft} ${args} 2>&1; echo exit=$?"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("apps: trim ${name}" PROPERTIES
+    PASS_REGULAR_EXPRESSION "${expected}.*exit=1" FAIL_REGULAR_EXPRESSION "full power either"
+    LABELS apps)
+endfunction()
+aw_trim_failure_test("of a descent beyond the idle glide names idle and keeps the throttle at 0"
+  data/aircraft/f16.yaml "--airspeed 150 --gamma -8deg"
+  "throttle saturates at 0.0: the drag at 150 m/s cannot hold this flight-path angle \\(idle: -6\\.2[0-9] deg\\).*throttle 0\\.0000 ")
+aw_trim_failure_test("of a pull-up beyond the wing's lift names the load factor"
+  data/aircraft/f16.yaml "--airspeed 150 --pull-up 100deg/s"
+  "this pull-up needs a load factor of 27\\.7 g, and the wing gives at most [0-9.]+ g at 150 m/s")
+aw_trim_failure_test("on the ground without gear says there is no landing gear"
+  data/aircraft/f16.yaml "--ground" "the aircraft has no landing gear")
+aw_trim_failure_test("of an aircraft without forces says it has no force model"
+  data/aircraft/rigid-body.yaml "--airspeed 50 --altitude 1000" "the aircraft has no force model")
+aw_trim_failure_test("that Newton cannot solve says so and gives the residual"
+  data/aircraft/f16.yaml "--airspeed 150 --xcg 2" "Newton did not converge: .*; scaled residual [0-9.e+]+ remains")
+add_test(NAME "apps: trim of an aircraft with a 1e12 W engine says Newton did not converge"
+  COMMAND sh -c "sed 's/max_power_w: 73500.0/max_power_w: 1.0e12/' data/aircraft/sportstar.yaml > \"${CMAKE_CURRENT_BINARY_DIR}/sportstar-1e12w.yaml\" && \"$<TARGET_FILE:aeroworks>\" trim --aircraft \"${CMAKE_CURRENT_BINARY_DIR}/sportstar-1e12w.yaml\" --airspeed 50 --altitude 1000 2>&1; echo exit=$?"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim of an aircraft with a 1e12 W engine says Newton did not converge" PROPERTIES
+  PASS_REGULAR_EXPRESSION "Newton did not converge: .*; scaled residual [0-9.e+]+ remains.*exit=1"
+  FAIL_REGULAR_EXPRESSION "saturates" LABELS apps)
+
 # The README's trim examples, exactly as written there: each converges.
 set(AW_README_TRIMS
   "--aircraft data/aircraft/f16.yaml --airspeed 502ft/s --modes"
