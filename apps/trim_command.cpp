@@ -9,11 +9,14 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "aircraft/airframe.hpp"
 #include "aircraft/trim.hpp"
 #include "apps/commands.hpp"
 #include "apps/csv_log.hpp"
@@ -38,6 +41,8 @@ struct TrimOptions {
   std::string sweep;
   std::string format = "table";
   std::string out_dir = ".";
+  // Which of the options with a default the command line gave.
+  bool airspeed_given = false, altitude_given = false, gamma_given = false, out_given = false;
 };
 
 struct Sweep {
@@ -73,6 +78,16 @@ double checked(const std::string& option, const std::string& variable, double v)
   return v;
 }
 
+// A value of an option within [lo, hi], shown in the option's display unit (to_si each).
+double within(const std::string& option, const char* what, double v, double lo, double hi,
+              double to_si, const char* unit) {
+  if (!(v >= lo * to_si && v <= hi * to_si)) {
+    throw CLI::ValidationError(option, fmt::format("{} {:g} {} is outside [{:g}, {:g}] {}", what,
+                                                   v / to_si, unit, lo, hi, unit));
+  }
+  return v;
+}
+
 Sweep parse_sweep(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos)
@@ -85,8 +100,8 @@ Sweep parse_sweep(const std::string& text) {
   } else if (s.variable == "gamma") {
     d = Dimension::angle;
   } else if (s.variable != "airspeed") {
-    throw CLI::ValidationError("--sweep",
-                               "can sweep airspeed, altitude or gamma, not '" + s.variable + "'");
+    throw CLI::ValidationError("--sweep", "unknown sweep variable '" + s.variable +
+                                              "': the known ones are airspeed, altitude and gamma");
   }
   std::vector<std::string> parts;
   std::string rest = text.substr(eq + 1);
@@ -100,6 +115,8 @@ Sweep parse_sweep(const std::string& text) {
   const double step = quantity("--sweep", parts[2], d);
   if (!(step > 0.0) || !(hi >= lo))
     throw CLI::ValidationError("--sweep", "needs MIN <= MAX and STEP > 0");
+  if (s.variable == "airspeed" && !(lo > 0.0))
+    throw CLI::ValidationError("--sweep", "a flight trim needs a positive airspeed: MIN > 0");
   // Counted in doubles: a step too small for the span gives a count beyond any integer.
   const double count = std::floor((hi - lo) / step + 1e-9) + 1.0;
   if (!(count <= 10000.0)) throw CLI::ValidationError("--sweep", "more than 10000 points");
@@ -108,22 +125,31 @@ Sweep parse_sweep(const std::string& text) {
   return s;
 }
 
-TrimTarget target_of(const TrimOptions& o) {
+// Steady sideslip within the aerodynamic data (the F-16's tables end at 30 deg of beta), and
+// turn rates beyond any aircraft's sustained turn (a fighter's is about 20 deg/s).
+constexpr double kMaxSideslipDeg = 30.0;
+constexpr double kMaxTurnRateDegps = 60.0;
+
+TrimTarget target_of(const TrimOptions& o, const std::string& swept) {
   TrimTarget t;
   t.airspeed_mps =
       checked("--airspeed", "airspeed", quantity("--airspeed", o.airspeed, Dimension::speed));
   t.altitude_m =
       checked("--altitude", "altitude", quantity("--altitude", o.altitude, Dimension::length));
   t.gamma_rad = checked("--gamma", "gamma", quantity("--gamma", o.gamma, Dimension::angle));
-  t.lat_rad = quantity("--lat", o.lat, Dimension::angle);
-  t.lon_rad = quantity("--lon", o.lon, Dimension::angle);
+  t.lat_rad = within("--lat", "latitude", quantity("--lat", o.lat, Dimension::angle), -90.0, 90.0,
+                     units::deg, "deg");
+  t.lon_rad = within("--lon", "longitude", quantity("--lon", o.lon, Dimension::angle), -180.0,
+                     180.0, units::deg, "deg");
   t.heading_rad = quantity("--heading", o.heading, Dimension::angle);
   t.throttle = o.throttle;
   t.flaps_deg = o.flaps_deg;
   int kinds = 0;
   if (!o.turn_rate.empty()) {
     t.kind = TrimKind::turn;
-    t.turn_rate_radps = quantity("--turn-rate", o.turn_rate, Dimension::angular_rate);
+    t.turn_rate_radps = within("--turn-rate", "turn rate",
+                               quantity("--turn-rate", o.turn_rate, Dimension::angular_rate),
+                               -kMaxTurnRateDegps, kMaxTurnRateDegps, units::deg, "deg/s");
     ++kinds;
   }
   if (!o.pull_up.empty()) {
@@ -133,7 +159,9 @@ TrimTarget target_of(const TrimOptions& o) {
   }
   if (!o.sideslip.empty()) {
     t.kind = TrimKind::sideslip;
-    t.beta_rad = quantity("--sideslip", o.sideslip, Dimension::angle);
+    t.beta_rad =
+        within("--sideslip", "sideslip", quantity("--sideslip", o.sideslip, Dimension::angle),
+               -kMaxSideslipDeg, kMaxSideslipDeg, units::deg, "deg");
     ++kinds;
   }
   if (o.ground) {
@@ -144,10 +172,81 @@ TrimTarget target_of(const TrimOptions& o) {
     throw CLI::ValidationError("--turn-rate/--pull-up/--sideslip/--ground",
                                "choose one flight condition");
   }
-  if (t.kind != TrimKind::ground && !(t.airspeed_mps > 0.0) && o.sweep.rfind("airspeed=", 0) != 0) {
+  if (t.kind != TrimKind::ground && !(t.airspeed_mps > 0.0) && swept != "airspeed") {
     throw CLI::ValidationError("--airspeed", "a flight trim needs a positive airspeed");
   }
   return t;
+}
+
+// Options that would have no effect in the combination given are refused, not ignored.
+void refuse_conflicts(const TrimOptions& o, const std::optional<Sweep>& sweep) {
+  if (o.ground) {
+    const auto no_effect = [](const std::string& option, const char* why) {
+      throw CLI::ValidationError(option, std::string("has no effect with --ground: ") + why);
+    };
+    if (o.airspeed_given) no_effect("--airspeed", "at rest the speed is the creep speed solved");
+    if (o.altitude_given) no_effect("--altitude", "the aircraft stands on the ground at 0 m");
+    if (o.gamma_given) no_effect("--gamma", "the aircraft does not fly a flight path");
+    if (o.modes) no_effect("--modes", "the modes are those of a flight trim");
+    if (sweep) no_effect("--sweep", "airspeed, altitude and flight-path angle are not trimmed");
+  }
+  if (o.throttle && o.gamma_given) {
+    throw CLI::ValidationError("--gamma",
+                               "has no effect with --throttle: the flight-path angle is solved");
+  }
+  if (sweep) {
+    if (o.throttle && sweep->variable == "gamma") {
+      throw CLI::ValidationError(
+          "--sweep", "gamma cannot be swept with --throttle: the flight-path angle is solved");
+    }
+    const bool given = sweep->variable == "airspeed"   ? o.airspeed_given
+                       : sweep->variable == "altitude" ? o.altitude_given
+                                                       : o.gamma_given;
+    if (given) {
+      throw CLI::ValidationError("--sweep", "sweeps " + sweep->variable + ": give --sweep or --" +
+                                                sweep->variable + ", not both");
+    }
+  } else if (o.out_given) {
+    throw CLI::ValidationError("--out", "only a --sweep writes files");
+  }
+  if (o.modes && o.format == "csv") {
+    throw CLI::ValidationError("--modes", "the modes are printed as table or json, not csv");
+  }
+}
+
+// The folder a sweep writes to, made and tried before any point is trimmed.
+void prepare_out_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    throw CLI::ValidationError("--out", "'" + dir.string() + "' is not a folder");
+  }
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    throw CLI::ValidationError("--out",
+                               "cannot make the folder '" + dir.string() + "': " + ec.message());
+  }
+  const std::filesystem::path probe = dir / ".trim_sweep.probe";
+  const bool writable = std::ofstream(probe).good();
+  std::filesystem::remove(probe, ec);
+  if (!writable) {
+    throw CLI::ValidationError("--out", "cannot write in the folder '" + dir.string() + "'");
+  }
+}
+
+// The flap deflections the aircraft's data allow (an aircraft without flaps: only 0).
+void check_flaps(const aircraft::Aircraft& aircraft, double flaps_deg) {
+  double lo = 0.0, hi = 0.0;
+  if (const auto* a = dynamic_cast<const aircraft::Airframe*>(aircraft.forces.get())) {
+    const aircraft::SurfaceParams& flaps = a->params().controls[aircraft::Surface::flaps];
+    lo = units::to_deg(flaps.min_rad);
+    hi = units::to_deg(flaps.max_rad);
+  }
+  if (!(flaps_deg >= lo - 1e-9 && flaps_deg <= hi + 1e-9)) {
+    throw CLI::ValidationError(
+        "--flaps",
+        fmt::format("{:g} deg is outside the flap range of {}, [{:g}, {:g}] deg{}", flaps_deg,
+                    aircraft.params.name, lo, hi, lo == hi ? " (it has no flaps)" : ""));
+  }
 }
 
 void set_swept(TrimTarget& t, const std::string& variable, double v) {
@@ -299,11 +398,15 @@ std::vector<double> csv_row(const Point& p) {
 }
 
 int run_trim(const TrimOptions& o) {
-  const aircraft::Aircraft aircraft = aircraft::load_aircraft(o.aircraft_file, o.xcg);
-  const TrimTarget base = target_of(o);
-  std::vector<Point> points;
   std::optional<Sweep> sweep;
   if (!o.sweep.empty()) sweep = parse_sweep(o.sweep);
+  refuse_conflicts(o, sweep);
+  const TrimTarget base = target_of(o, sweep ? sweep->variable : std::string());
+  const aircraft::Aircraft aircraft = aircraft::load_aircraft(o.aircraft_file, o.xcg);
+  check_flaps(aircraft, o.flaps_deg);
+  const std::filesystem::path dir = o.out_dir;
+  if (sweep) prepare_out_dir(dir);
+  std::vector<Point> points;
   const std::vector<double> values = sweep ? sweep->values : std::vector<double>{0.0};
   std::optional<TrimResult> previous;
   for (double v : values) {
@@ -331,8 +434,6 @@ int run_trim(const TrimOptions& o) {
   }
 
   if (sweep) {
-    const std::filesystem::path dir = o.out_dir;
-    std::filesystem::create_directories(dir);
     const std::filesystem::path csv = dir / "trim_sweep.csv";
     {
       CsvLog log(csv, csv_columns);
@@ -387,7 +488,9 @@ void register_trim_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--throttle", opts->throttle,
                   "Fix the throttle (0..1) and solve the flight-path angle")
       ->check(finite_range(0.0, 1.0));
-  cmd->add_option("--flaps", opts->flaps_deg, "Flap deflection, degrees");
+  cmd->add_option("--flaps", opts->flaps_deg,
+                  "Flap deflection, degrees, within the aircraft's range")
+      ->check(finite_range(-90.0, 90.0));
   cmd->add_flag("--ground", opts->ground, "Trim at rest on the landing gear");
   cmd->add_option("--xcg", opts->xcg,
                   "CG position as a fraction of the mean aerodynamic chord the data file defines")
@@ -399,8 +502,14 @@ void register_trim_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--modes", opts->modes, "Linearise and name the modes");
   cmd->add_option("--format", opts->format, "Output format")
       ->check(CLI::IsMember({"table", "json", "csv"}));
-  cmd->add_option("--out", opts->out_dir, "Folder for the sweep's CSV and plots");
-  cmd->callback([opts, &exit_code] { exit_code = run_trim(*opts); });
+  cmd->add_option("--out", opts->out_dir, "Folder for the sweep's CSV and plots (default: .)");
+  cmd->callback([cmd, opts, &exit_code] {
+    opts->airspeed_given = cmd->count("--airspeed") > 0;
+    opts->altitude_given = cmd->count("--altitude") > 0;
+    opts->gamma_given = cmd->count("--gamma") > 0;
+    opts->out_given = cmd->count("--out") > 0;
+    exit_code = run_trim(*opts);
+  });
 }
 
 }  // namespace aw::apps

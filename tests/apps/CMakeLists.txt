@@ -42,6 +42,46 @@ foreach(case IN ITEMS
     PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
 endforeach()
 
+# Numbers beyond what the trim can solve, and options with no effect in the combination
+# given, are refused by option before any point is trimmed (hence the ^).
+foreach(case IN ITEMS
+    "a sideslip beyond the aerodynamic data|--airspeed 50 --altitude 1000 --sideslip 31deg|^--sideslip: sideslip 31 deg is outside \\[-30, 30\\] deg"
+    "a turn rate beyond any sustained turn|--airspeed 50 --altitude 1000 --turn-rate 1e9|^--turn-rate: turn rate [0-9.e+]+ deg/s is outside \\[-60, 60\\] deg/s"
+    "a latitude beyond the pole|--airspeed 50 --altitude 1000 --lat 91deg|^--lat: latitude 91 deg is outside \\[-90, 90\\] deg"
+    "a longitude beyond the antimeridian|--airspeed 50 --altitude 1000 --lon -181deg|^--lon: longitude -181 deg is outside \\[-180, 180\\] deg"
+    "flaps that are not a number|--airspeed 50 --altitude 1000 --flaps nan|^--flaps: Value nan not a number in"
+    "flaps beyond the aircraft's range|--airspeed 50 --altitude 1000 --flaps 40|^--flaps: 40 deg is outside the flap range of Cessna 172P .*, \\[0, 30\\] deg"
+    "--gamma with --throttle|--airspeed 50 --altitude 1000 --throttle 0.5 --gamma 2deg|^--gamma: has no effect with --throttle"
+    "--airspeed on the ground|--ground --airspeed 5|^--airspeed: has no effect with --ground"
+    "--altitude on the ground|--ground --altitude 5|^--altitude: has no effect with --ground"
+    "--gamma on the ground|--ground --gamma 1deg|^--gamma: has no effect with --ground"
+    "--modes on the ground|--ground --modes|^--modes: has no effect with --ground"
+    "a sweep on the ground|--ground --sweep airspeed=10:20:5|^--sweep: has no effect with --ground"
+    "the modes as CSV|--airspeed 50 --altitude 1000 --modes --format csv|^--modes: the modes are printed as table or json, not csv"
+    "a swept airspeed also given by --airspeed|--airspeed 50 --altitude 1000 --sweep airspeed=40:50:5|^--sweep: sweeps airspeed: give --sweep or --airspeed, not both"
+    "a swept gamma with --throttle|--altitude 1000 --throttle 0.5 --sweep gamma=0:1:1|^--sweep: gamma cannot be swept with --throttle"
+    "an unknown sweep variable|--altitude 1000 --sweep mach=100:200:1|^--sweep: unknown sweep variable 'mach': the known ones are airspeed, altitude and gamma"
+    "a sweep from zero airspeed|--altitude 1000 --sweep airspeed=0:1000:500|^--sweep: a flight trim needs a positive airspeed"
+    "a sweep folder that is a device|--altitude 1000 --sweep airspeed=40:50:5 --out /dev/null|^--out: '/dev/null' is not a folder"
+    "a sweep folder under a plain file|--altitude 1000 --sweep airspeed=40:50:5 --out README.md/sweep|^--out: cannot make the folder 'README.md/sweep'"
+    "--out without a sweep|--airspeed 50 --altitude 1000 --out sweep|^--out: only a --sweep writes files")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 what)
+  list(GET fields 1 args)
+  list(GET fields 2 expected)
+  separate_arguments(args)
+  add_test(NAME "apps: trim refuses ${what}"
+    COMMAND aeroworks trim --aircraft data/aircraft/c172p.yaml ${args}
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("apps: trim refuses ${what}" PROPERTIES
+    PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
+endforeach()
+add_test(NAME "apps: trim refuses flaps on an aircraft without flaps"
+  COMMAND aeroworks trim --aircraft data/aircraft/f16.yaml --airspeed 150 --flaps 10
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim refuses flaps on an aircraft without flaps" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^--flaps: 10 deg is outside the flap range of F-16 .*\\[0, 0\\] deg \\(it has no flaps\\)" LABELS apps)
+
 # A failed trim names what failed, and reports controls within their travel. At idle the
 # F-16 glides at -6.2 deg at 150 m/s (--throttle 0), so -8 deg is beyond idle, not full power;
 # a 100 deg/s pull-up at 150 m/s needs 1 + V q / g = 27.7 g.
