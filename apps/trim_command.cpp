@@ -272,6 +272,16 @@ struct Point {
   std::optional<aircraft::LinearModel> linear;
 };
 
+// Coefficients and ratios mean something only with air flowing: at (near) zero dynamic
+// pressure they are NaN, printed n/a (JSON: null).
+bool has_coefficients(const TrimResult& r) {
+  return r.qbar_pa >= aircraft::kMinCoefficientQbarPa && std::isfinite(r.cl);
+}
+double lift_over_drag(const TrimResult& r) {
+  return has_coefficients(r) && r.drag_n != 0.0 ? r.lift_n / r.drag_n
+                                                : std::numeric_limits<double>::quiet_NaN();
+}
+
 nlohmann::json to_json(const Point& p) {
   const TrimResult& r = p.result;
   const auto deg = [](double rad) { return units::to_deg(rad); };
@@ -279,6 +289,7 @@ nlohmann::json to_json(const Point& p) {
       {"condition", kind_name(p.target.kind)},
       {"airspeed_mps", p.target.airspeed_mps},
       {"altitude_m", p.target.altitude_m},
+      {"flaps_deg", p.target.flaps_deg},
       {"gamma_deg", deg(r.gamma_rad)},
       {"alpha_deg", deg(r.alpha_rad)},
       {"beta_deg", deg(r.beta_rad)},
@@ -296,7 +307,7 @@ nlohmann::json to_json(const Point& p) {
       {"drag_n", r.drag_n},
       {"cl", r.cl},
       {"cd", r.cd},
-      {"l_over_d", r.drag_n != 0.0 ? r.lift_n / r.drag_n : 0.0},
+      {"l_over_d", lift_over_drag(r)},
       {"cm_cg", r.cm_cg},
       {"qbar_pa", r.qbar_pa},
       {"residual_norm", r.residual_norm},
@@ -331,9 +342,9 @@ nlohmann::json to_json(const Point& p) {
 void print_table(const Point& p, const std::string& aircraft_name) {
   const TrimResult& r = p.result;
   const auto deg = [](double rad) { return units::to_deg(rad); };
-  fmt::print("{} — {} trim at {:.2f} m/s TAS, {:.0f} m: {}\n", aircraft_name,
+  fmt::print("{} — {} trim at {:.2f} m/s TAS, {:.0f} m, flaps {:g} deg: {}\n", aircraft_name,
              kind_name(p.target.kind), p.target.airspeed_mps, p.target.altitude_m,
-             r.converged ? "converged" : "FAILED");
+             p.target.flaps_deg, r.converged ? "converged" : "FAILED");
   if (!r.converged) fmt::print("  {}\n", r.message);
   fmt::print(
       "  alpha {:8.3f} deg   beta {:8.3f} deg   theta {:8.3f} deg   phi {:8.3f} deg   gamma "
@@ -342,10 +353,14 @@ void print_table(const Point& p, const std::string& aircraft_name) {
   fmt::print(
       "  throttle {:.4f}   elevator {:+.3f} deg   aileron {:+.3f} deg   rudder {:+.3f} deg\n",
       r.controls.throttle, deg(r.elevator_rad), deg(r.aileron_rad), deg(r.rudder_rad));
-  fmt::print("  thrust {:.1f} N   lift {:.1f} N   drag {:.1f} N   L/D {:.2f}\n", r.thrust_n,
-             r.lift_n, r.drag_n, r.drag_n != 0.0 ? r.lift_n / r.drag_n : 0.0);
-  fmt::print("  CL {:.4f}   CD {:.5f}   Cm(CG) {:.2e}   qbar {:.1f} Pa\n", r.cl, r.cd, r.cm_cg,
-             r.qbar_pa);
+  const bool coefficients = has_coefficients(r);
+  const double l_over_d = lift_over_drag(r);
+  fmt::print("  thrust {:.1f} N   lift {:.1f} N   drag {:.1f} N   L/D {}\n", r.thrust_n, r.lift_n,
+             r.drag_n, std::isfinite(l_over_d) ? fmt::format("{:.2f}", l_over_d) : "n/a");
+  fmt::print("  CL {}   CD {}   Cm(CG) {}   qbar {:.1f} Pa\n",
+             coefficients ? fmt::format("{:.4f}", r.cl) : "n/a",
+             coefficients ? fmt::format("{:.5f}", r.cd) : "n/a",
+             coefficients ? fmt::format("{:.2e}", r.cm_cg) : "n/a", r.qbar_pa);
   fmt::print("  residual {:.2e} after {} iterations\n", r.residual_norm, r.iterations);
   if (p.linear) {
     fmt::print("  {:<22} {:>10} {:>10} {:>9} {:>8} {:>9} {:>10}\n", "mode", "real", "imag",

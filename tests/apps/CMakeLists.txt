@@ -112,6 +112,23 @@ set_tests_properties("apps: trim of an aircraft with a 1e12 W engine says Newton
   PASS_REGULAR_EXPRESSION "Newton did not converge: .*; scaled residual [0-9.e+]+ remains.*exit=1"
   FAIL_REGULAR_EXPRESSION "saturates" LABELS apps)
 
+# At rest the dynamic pressure is ~0: no coefficients or ratios.
+add_test(NAME "apps: trim on the ground prints no coefficients"
+  COMMAND aeroworks trim --aircraft data/aircraft/c172p.yaml --ground
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim on the ground prints no coefficients" PROPERTIES
+  PASS_REGULAR_EXPRESSION ": converged\n.*L/D n/a\n  CL n/a   CD n/a   Cm\\(CG\\) n/a   qbar 0\\.0 Pa" LABELS apps)
+add_test(NAME "apps: trim on the ground writes null coefficients in JSON"
+  COMMAND aeroworks trim --aircraft data/aircraft/c172p.yaml --ground --format json
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim on the ground writes null coefficients in JSON" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"cd\": null,\n  \"cl\": null,\n  \"cm_cg\": null,.*\"l_over_d\": null," LABELS apps)
+add_test(NAME "apps: trim shows the flap setting in its header"
+  COMMAND aeroworks trim --aircraft data/aircraft/c172p.yaml --airspeed 50 --altitude 1000 --flaps 10
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim shows the flap setting in its header" PROPERTIES
+  PASS_REGULAR_EXPRESSION "straight trim at 50\\.00 m/s TAS, 1000 m, flaps 10 deg: converged\n" LABELS apps)
+
 # The README's trim examples, exactly as written there: each converges.
 set(AW_README_TRIMS
   "--aircraft data/aircraft/f16.yaml --airspeed 502ft/s --modes"
