@@ -388,10 +388,11 @@ std::string explain_failure(const Aircraft& aircraft, const Environment& env, co
     const double greatest = greatest_load_factor(aircraft, *airframe, env, t, c);
     if (greatest < needed) {
       char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "this %s needs a load factor of %.3g g, and the wing gives at most %.3g g "
-                    "at %s",
-                    t.kind == TrimKind::turn ? "turn" : "pull-up", needed, greatest, speed.c_str());
+      std::snprintf(
+          buf, sizeof buf,
+          "this %s needs a load factor of %.3g g, and the wing and full thrust give at most "
+          "%.3g g at %s",
+          t.kind == TrimKind::turn ? "turn" : "pull-up", needed, greatest, speed.c_str());
       return buf + std::string(" (") + why + ")";
     }
   }

@@ -98,7 +98,7 @@ aw_trim_failure_test("of a descent beyond the idle glide names idle and keeps th
   "throttle saturates at 0.0: the drag at 150 m/s cannot hold this flight-path angle \\(idle: -6\\.2[0-9] deg\\).*throttle 0\\.0000 ")
 aw_trim_failure_test("of a pull-up beyond the wing's lift names the load factor"
   data/aircraft/f16.yaml "--airspeed 150 --pull-up 100deg/s"
-  "this pull-up needs a load factor of 27\\.7 g, and the wing gives at most [0-9.]+ g at 150 m/s")
+  "this pull-up needs a load factor of 27\\.7 g, and the wing and full thrust give at most [0-9.]+ g at 150 m/s")
 aw_trim_failure_test("on the ground without gear says there is no landing gear"
   data/aircraft/f16.yaml "--ground" "the aircraft has no landing gear")
 aw_trim_failure_test("of an aircraft without forces says it has no force model"
