@@ -1,6 +1,7 @@
 #include "comms/dds/input_validation.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <numeric>
 
@@ -18,11 +19,24 @@ bool within(double v, double lo, double hi) {
   return v >= lo && v <= hi;
 }
 
+// A limit as an unsigned distance; a negative one (nonsense) as zero.
+std::uint64_t distance_limit(std::chrono::nanoseconds limit) {
+  return limit.count() > 0 ? static_cast<std::uint64_t>(limit.count()) : 0;
+}
+
+// Stale when the stamp is more than max_age before now, from the future when it is more
+// than max_clock_ahead after it. The distance between two int64 values always fits in
+// uint64 (unsigned arithmetic wraps, it does not overflow), so a peer's stamp of INT64_MIN
+// or INT64_MAX is judged like any other instead of overflowing now - stamp.
 std::optional<InputFault> check_stamp(std::int64_t stamp_ns, std::int64_t now_ns,
                                       const InputLimits& limits) {
-  const std::int64_t age_ns = now_ns - stamp_ns;
-  if (age_ns > limits.max_age.count()) return InputFault::stale;
-  if (-age_ns > limits.max_clock_ahead.count()) return InputFault::from_future;
+  const auto stamp = static_cast<std::uint64_t>(stamp_ns);
+  const auto now = static_cast<std::uint64_t>(now_ns);
+  if (stamp_ns <= now_ns) {
+    if (now - stamp > distance_limit(limits.max_age)) return InputFault::stale;
+  } else if (stamp - now > distance_limit(limits.max_clock_ahead)) {
+    return InputFault::from_future;
+  }
   return std::nullopt;
 }
 

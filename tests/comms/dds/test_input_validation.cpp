@@ -80,3 +80,36 @@ TEST_CASE("a motion input beyond 10 g or the rate limit, or with NaN, is rejecte
   m.omega_head_body_radps[1] = nan;
   CHECK(dds::check_input(m, now) == dds::InputFault::not_finite);
 }
+
+TEST_CASE("input stamps at the ends of int64 are judged without overflow") {
+  constexpr std::int64_t lowest = std::numeric_limits<std::int64_t>::min();
+  constexpr std::int64_t highest = std::numeric_limits<std::int64_t>::max();
+  constexpr std::int64_t age = 250 * ms;   // the default max_age
+  constexpr std::int64_t ahead = 50 * ms;  // the default max_clock_ahead
+  const auto judge = [](std::int64_t stamp, std::int64_t at) {
+    return dds::check_input(t::control_input(stamp), at);
+  };
+  // Stamps far before now are stale, however far; far after it, from the future.
+  CHECK(judge(lowest, now) == dds::InputFault::stale);
+  CHECK(judge(now + lowest, now) == dds::InputFault::stale);
+  CHECK(judge(0, now) == dds::InputFault::stale);
+  CHECK(judge(-1, now) == dds::InputFault::stale);
+  CHECK(judge(highest, now) == dds::InputFault::from_future);
+  // The window's edges are inside it; one nanosecond past either is outside.
+  CHECK_FALSE(judge(now - age, now).has_value());
+  CHECK(judge(now - age - 1, now) == dds::InputFault::stale);
+  CHECK_FALSE(judge(now + ahead, now).has_value());
+  CHECK(judge(now + ahead + 1, now) == dds::InputFault::from_future);
+  // A receiver clock at either end: the distance to the other end is 2^64 - 1 ns.
+  CHECK(judge(highest, lowest) == dds::InputFault::from_future);
+  CHECK(judge(lowest, highest) == dds::InputFault::stale);
+  CHECK_FALSE(judge(lowest, lowest).has_value());
+  CHECK_FALSE(judge(highest, highest).has_value());
+  CHECK_FALSE(judge(highest - age, highest).has_value());
+  CHECK(judge(highest - age - 1, highest) == dds::InputFault::stale);
+  CHECK_FALSE(judge(lowest + ahead, lowest).has_value());
+  CHECK(judge(lowest + ahead + 1, lowest) == dds::InputFault::from_future);
+  // The motion input shares the same check.
+  CHECK(dds::check_input(t::motion_input(lowest), now) == dds::InputFault::stale);
+  CHECK(dds::check_input(t::motion_input(highest), now) == dds::InputFault::from_future);
+}
