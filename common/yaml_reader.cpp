@@ -163,6 +163,13 @@ double YamlMap::non_negative(std::string_view key) const {
   return v;
 }
 
+void YamlMap::fail_element(std::string_view key, std::size_t index, std::size_t count, double value,
+                           double lo, double hi) const {
+  fail(key, "number " + std::to_string(index + 1) + " of " + std::to_string(count) +
+                " must lie in [" + format_number(lo) + ", " + format_number(hi) + "] (got " +
+                format_number(value) + ")");
+}
+
 double YamlMap::in_range(std::string_view key, double lo, double hi) const {
   const double v = get<double>(key);
   if (!(v >= lo && v <= hi)) {
@@ -220,6 +227,22 @@ void YamlMap::finish() const {
       // A known key given no value was never asked for as such: say both readings.
       detail::throw_at(*file_, detail::line_of(it->first), key_path(key),
                        it->second.IsNull() ? "unknown key, or one given no value" : "unknown key");
+    }
+  }
+}
+
+void YamlMap::expect_only(std::initializer_list<std::string_view> known) const {
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string& key = it->first.Scalar();
+    bool found = false;
+    std::string list;
+    for (const std::string_view k : known) {
+      found = found || k == key;
+      list += (list.empty() ? "" : ", ") + std::string(k);
+    }
+    if (!found) {
+      detail::throw_at(*file_, detail::line_of(it->first), key_path(key),
+                       "unknown key (expected " + list + ")");
     }
   }
 }

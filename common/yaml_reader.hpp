@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <set>
@@ -84,6 +85,16 @@ class YamlMap {
     for (std::size_t i = 0; i < N; ++i) out[i] = v[i];
     return out;
   }
+  // The same, each number in [lo, hi]: a bound far past any real value (a position on an
+  // airframe, an angle) catches a typo such as 1e9.
+  template <std::size_t N>
+  std::array<double, N> array(std::string_view key, double lo, double hi) const {
+    const std::array<double, N> out = array<N>(key);
+    for (std::size_t i = 0; i < N; ++i) {
+      if (!(out[i] >= lo && out[i] <= hi)) fail_element(key, i, N, out[i], lo, hi);
+    }
+    return out;
+  }
   // A list of finite numbers of any length.
   std::vector<double> numbers(std::string_view key) const;
 
@@ -96,6 +107,10 @@ class YamlMap {
 
   // Rejects every key that no get/map/list call has read. Call once a struct is filled.
   void finish() const;
+  // Rejects, before anything is read, the first key that is not one of `known`, listing
+  // them: a misspelt key (`ẋ` for `x`) is then named as such instead of surfacing as the
+  // required key it should have been.
+  void expect_only(std::initializer_list<std::string_view> known) const;
 
   // Throws YamlError for a key of this map (at the key's line, or the map's if absent).
   [[noreturn]] void fail(std::string_view key, const std::string& why) const;
@@ -112,6 +127,8 @@ class YamlMap {
   YAML::Node child(std::string_view key) const;  // marks the key as used
   void mark_read(std::string_view key) const;    // asked for, whether present or not
   std::string key_path(std::string_view key) const;
+  [[noreturn]] void fail_element(std::string_view key, std::size_t index, std::size_t count,
+                                 double value, double lo, double hi) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;

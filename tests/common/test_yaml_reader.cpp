@@ -51,6 +51,23 @@ TEST_CASE("errors name the file, the line and the dotted key") {
         "plane.yaml:8: legs[1].length_m: must be a finite number");
 }
 
+TEST_CASE("a bounded list names the number outside its bounds") {
+  const YamlMap root = YamlMap::load_string("p: [1, -2, 3]\nq: [0, 1e9, 0]\n", "t.yaml");
+  CHECK(root.array<3>("p", -3.0, 3.0) == std::array<double, 3>{1.0, -2.0, 3.0});
+  CHECK(error_of([&] { (void)root.array<3>("p", -1.5, 3.0); }) ==
+        "t.yaml:1: p: number 2 of 3 must lie in [-1.5, 3] (got -2)");
+  CHECK(error_of([&] { (void)root.array<3>("q", -200.0, 200.0); }) ==
+        "t.yaml:2: q: number 2 of 3 must lie in [-200, 200] (got 1e+09)");
+}
+
+TEST_CASE("expect_only names a key outside the known ones before any is read") {
+  const YamlMap root = YamlMap::load_string("s:\n  \xe1\xba\x8b: 1\n  y: 2\n", "t.yaml");
+  CHECK(error_of([&] {
+          root.map("s").expect_only({"x", "y", "z"});
+        }) == "t.yaml:2: s.\xe1\xba\x8b: unknown key (expected x, y, z)");
+  CHECK(error_of([&] { root.map("s").expect_only({"\xe1\xba\x8b", "y"}); }) == "no error");
+}
+
 TEST_CASE("a key nobody read is an unknown key") {
   const YamlMap root = YamlMap::load_string("mass_kg: 3\nmass_kgs: 4\n", "t.yaml");
   (void)root.get<double>("mass_kg");
