@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "aircraft/reference_point.hpp"
+
 namespace aw::aircraft {
 
 namespace {
@@ -256,11 +258,9 @@ ReferenceGeometry read_reference_geometry(const YamlMap& reference) {
   g.wing_area_m2 = reference.positive("wing_area_m2", 5000.0);
   g.span_m = reference.positive("span_m", 500.0);
   g.chord_m = reference.positive("chord_m", 100.0);
-  const auto r = reference.array<3>("aero_reference_m");
-  g.aero_reference_m = Eigen::Vector3d(r[0], r[1], r[2]);
+  g.aero_reference_m = reference_point(reference, "aero_reference_m");
   if (reference.has("mac_leading_edge_m")) {
-    const auto le = reference.array<3>("mac_leading_edge_m");
-    g.mac_leading_edge_m = Eigen::Vector3d(le[0], le[1], le[2]);
+    g.mac_leading_edge_m = reference_point(reference, "mac_leading_edge_m");
   }
   reference.finish();
   return g;

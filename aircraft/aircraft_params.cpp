@@ -1,11 +1,11 @@
 #include "aircraft/aircraft_params.hpp"
 
-#include "aircraft/airframe.hpp"
-
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <sstream>
 
 #include "aircraft/airframe.hpp"
+#include "aircraft/reference_point.hpp"
 
 namespace aw::aircraft {
 
@@ -20,9 +20,29 @@ Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, d
 
 namespace {
 
-Eigen::Vector3d vector3(const YamlMap& map, std::string_view key) {
-  const auto v = map.array<3>(key);
-  return {v[0], v[1], v[2]};
+// The lightest aircraft worth flying here: a 1 g indoor free-flight model. Below it the
+// mass is a unit slip (grams or tonnes typed as kg) or zero in all but name, and the
+// accelerations of any force in the file would be absurd.
+constexpr double min_mass_kg = 1e-3;
+
+// The pilot's head is in the cockpit: the An-225's, the farthest from its CG of any
+// aircraft flown, is about 35 m ahead of it. Farther than this and the head's specific
+// force (omega x omega x r, alpha x r) is an artefact of a typo, not of the flight.
+constexpr double max_head_from_cg_m = 50.0;
+
+std::string format_length(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void check_head_near_cg(const YamlMap& root, const AircraftParams& params, const char* cg_from) {
+  const double d = params.pilot_head_b_m().norm();
+  if (!(d <= max_head_from_cg_m)) {
+    root.fail("pilot_head_m", "is " + format_length(d) + " m from the CG (" + cg_from +
+                                  "); the pilot's head must be within " +
+                                  format_length(max_head_from_cg_m) + " m of it");
+  }
 }
 
 EarthParams read_earth(const YamlMap& root) {
@@ -67,7 +87,11 @@ MassProperties read_mass(const YamlMap& root) {
   MassProperties mass;
   // Bounds far past any aircraft (an An-225 is 640 t, an A380's yaw inertia 1e8 kg m^2).
   mass.mass_kg = section.positive("mass_kg", 1e6);
-  mass.cg_ref_m = vector3(section, "cg_m");
+  if (mass.mass_kg < min_mass_kg) {
+    section.fail("mass_kg", "must be at least " + format_length(min_mass_kg) + " kg (got " +
+                                format_length(mass.mass_kg) + ")");
+  }
+  mass.cg_ref_m = reference_point(section, "cg_m");
   const YamlMap in = section.map("inertia");
   mass.inertia_kgm2 =
       inertia_tensor(in.positive("ixx_kgm2", 1e10), in.positive("iyy_kgm2", 1e10),
@@ -119,10 +143,14 @@ IntegratorParams read_integrator(const YamlMap& root) {
 AircraftParams read_aircraft_params(const YamlMap& root) {
   AircraftParams params;
   params.name = root.get<std::string>("name");
+  if (params.name.find_first_not_of(" \t") == std::string::npos) {
+    root.fail("name", "must not be empty");
+  }
   params.earth = read_earth(root);
   params.atmosphere = read_atmosphere(root);
   params.mass = read_mass(root);
-  params.pilot_head_ref_m = vector3(root, "pilot_head_m");
+  params.pilot_head_ref_m = reference_point(root, "pilot_head_m");
+  check_head_near_cg(root, params, "mass.cg_m");
   params.integrator = read_integrator(root);
   return params;
 }
@@ -139,7 +167,14 @@ Aircraft load_aircraft(const std::filesystem::path& file, std::optional<double> 
       reference.fail("a CG given as a fraction of the MAC needs reference.mac_leading_edge_m");
     }
     const double le_x = reference.array<3>("mac_leading_edge_m")[0];
-    aircraft.params.mass.cg_ref_m.x() = le_x - *xcg_mac * reference.positive("chord_m");
+    const double cg_x = le_x - *xcg_mac * reference.positive("chord_m");
+    if (!(std::abs(cg_x) <= max_reference_offset_m)) {
+      reference.fail("mac_leading_edge_m", "puts the CG at x = " + format_length(cg_x) +
+                                               " m; it must lie within " +
+                                               format_length(max_reference_offset_m) + " m");
+    }
+    aircraft.params.mass.cg_ref_m.x() = cg_x;
+    check_head_near_cg(root, aircraft.params, "moved along x by the MAC fraction");
   }
   // A file with aerodynamics describes a whole aircraft; without, a bare rigid body.
   if (root.has("aerodynamics")) {

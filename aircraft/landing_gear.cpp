@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "aircraft/reference_point.hpp"
 #include "common/units.hpp"
 
 namespace aw::aircraft {
@@ -112,8 +113,7 @@ GearParams read_gear_params(const YamlMap& gear) {
     const YamlMap m = contacts.map(i);
     ContactPoint c;
     c.name = m.get<std::string>("name");
-    const auto pos = m.array<3>("position_m");
-    c.position_m = Eigen::Vector3d(pos[0], pos[1], pos[2]);
+    c.position_m = reference_point(m, "position_m");
     c.spring_npm = m.positive("spring_npm");
     c.damping_nspm = m.non_negative("damping_nspm");
     c.rolling_friction = m.in_range("rolling_friction", 0.0, 2.0);

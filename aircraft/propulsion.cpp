@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "aircraft/reference_point.hpp"
 #include "common/units.hpp"
 
 namespace aw::aircraft {
@@ -191,8 +192,7 @@ PropellerOutput piston_propeller(const PistonEngineParams& p, double throttle, d
 
 ThrustLine read_thrust_line(const YamlMap& line) {
   ThrustLine t;
-  const auto pos = line.array<3>("position_m");
-  t.position_m = Eigen::Vector3d(pos[0], pos[1], pos[2]);
+  t.position_m = reference_point(line, "position_m");
   const double pitch = line.in_range("pitch_angle_deg", -90.0, 90.0) * units::deg;
   const double yaw = line.in_range("yaw_angle_deg", -90.0, 90.0) * units::deg;
   // Thrust pitched up by `pitch` (towards -z) and yawed right by `yaw`.

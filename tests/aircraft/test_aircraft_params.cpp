@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "aircraft/aircraft_params.hpp"
@@ -116,6 +119,76 @@ TEST_CASE("bad aircraft data fails naming the file, the line and the key") {
             .starts_with("plane.yaml:13: integrator.rtol: must lie in"));
   CHECK(error_of(replaced("pilot_head_m: [2, 0, 0]", "pilot_head_m: [2, 0]")) ==
         "plane.yaml:12: pilot_head_m: expected a list of 3 numbers, got 2");
+}
+
+TEST_CASE("an aircraft file with an empty name, a CG or head far off, or a tiny mass is refused") {
+  CHECK(error_of(replaced("name: box", "name: \"\"")) == "plane.yaml:1: name: must not be empty");
+  CHECK(error_of(replaced("name: box", "name: \"  \"")) == "plane.yaml:1: name: must not be empty");
+  CHECK(error_of(replaced("mass_kg: 10", "mass_kg: 1e-4")) ==
+        "plane.yaml:5: mass.mass_kg: must be at least 0.001 kg (got 0.0001)");
+  CHECK(error_of(replaced("mass_kg: 10", "mass_kg: 1e-3")) == "no error");
+  CHECK(error_of(replaced("cg_m: [1, 0, 0.5]", "cg_m: [1, 0, 1e9]")) ==
+        "plane.yaml:6: mass.cg_m: number 3 of 3 must lie in [-200, 200] (got 1e+09)");
+  CHECK(error_of(replaced("cg_m: [1, 0, 0.5]", "cg_m: [-201, 0, 0]")) ==
+        "plane.yaml:6: mass.cg_m: number 1 of 3 must lie in [-200, 200] (got -201)");
+  CHECK(error_of(replaced("pilot_head_m: [2, 0, 0]", "pilot_head_m: [0, 0, -1e9]")) ==
+        "plane.yaml:12: pilot_head_m: number 3 of 3 must lie in [-200, 200] (got -1e+09)");
+  // Inside the frame's bounds but 60 m from the CG at (1, 0, 0.5): no cockpit is that far.
+  CHECK(error_of(replaced("pilot_head_m: [2, 0, 0]", "pilot_head_m: [1, 60, 0.5]")) ==
+        "plane.yaml:12: pilot_head_m: is 60 m from the CG (mass.cg_m); the pilot's head must "
+        "be within 50 m of it");
+  CHECK(error_of(replaced("pilot_head_m: [2, 0, 0]", "pilot_head_m: [1, 50, 0.5]")) == "no error");
+}
+
+TEST_CASE("positions elsewhere in an aircraft file are bounded too") {
+  const std::string file = AW_SOURCE_DIR "/data/aircraft/c172p.yaml";
+  std::string text;
+  {
+    std::ifstream in(file);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto error_with = [&](const std::string& from, const std::string& to) {
+    std::string s = text;
+    const auto at = s.find(from);
+    REQUIRE(at != std::string::npos);
+    s.replace(at, from.size(), to);
+    const auto path = std::filesystem::temp_directory_path() / "aw-bounded-positions.yaml";
+    std::ofstream(path) << s;
+    try {
+      (void)load_aircraft(path);
+    } catch (const YamlError& e) {
+      return std::string(e.what()).substr(path.string().size());
+    }
+    return std::string("no error");
+  };
+  CHECK(error_with("aero_reference_m: [-1.09728", "aero_reference_m: [-1e9") ==
+        ":40: reference.aero_reference_m: number 1 of 3 must lie in [-200, 200] (got -1e+09)");
+  CHECK(
+      error_with("position_m: [0.95758", "position_m: [1e9")
+          .ends_with("thrust_line.position_m: number 1 of 3 must lie in [-200, 200] (got 1e+09)"));
+  CHECK(error_with("position_m: [0.17272, 0.00000, 0.49530]", "position_m: [0.17272, 0, 250]")
+            .ends_with("position_m: number 3 of 3 must lie in [-200, 200] (got 250)"));
+  CHECK(error_with("position_m: [0.17272, 0.00000, 0.49530]", "position_m: [0.17272, 0, 250]")
+            .starts_with(":307: gear.contacts[0]."));
+  CHECK(error_with("", "") == "no error");
+}
+
+TEST_CASE("a CG moved along the MAC keeps the pilot's head within 50 m of it") {
+  std::string text;
+  {
+    std::ifstream in(AW_SOURCE_DIR "/data/aircraft/f16.yaml");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // A 100 m chord (the largest accepted): 0.6 of it puts the CG 60 m behind the leading
+  // edge, 64.6 m from the head at x = 4.572 m.
+  const std::string from = "chord_m: 3.450336";
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), "chord_m: 100");
+  const auto path = std::filesystem::temp_directory_path() / "aw-long-chord.yaml";
+  std::ofstream(path) << text;
+  CHECK(load_aircraft(path, 0.4).params.mass.cg_ref_m.x() == doctest::Approx(-40.0));
+  CHECK_THROWS_WITH_AS(load_aircraft(path, 0.6), doctest::Contains(":26: pilot_head_m: is 64.57"),
+                       YamlError);
 }
 
 TEST_CASE("load_aircraft names a missing file") {
