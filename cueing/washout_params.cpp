@@ -1,10 +1,12 @@
 #include "cueing/washout_params.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "common/units.hpp"
 #include "cueing/filter_design.hpp"
@@ -36,14 +38,62 @@ double frequency_key(const YamlMap& m, std::string_view key, const LoadContext& 
   return w;
 }
 
+// Damping ratios of washout filters lie near 0.5..1 (Reid & Nahon use 1). Below 0.05 the
+// second-order resonance peaks at 1/(2 zeta) = 10 (+20 dB) and the platform rings; above
+// 10 the poles split by a factor of about 4 zeta^2 = 400 and the filter is no longer the
+// second order its omega_n describes. Either end is a typo, not a design.
+constexpr double min_zeta = 0.05;
+constexpr double max_zeta = 10.0;
+
+// The filter types and the keys each takes besides `type` (unused slots empty).
+struct FilterType {
+  std::string_view name;
+  std::array<std::string_view, 4> keys;
+};
+constexpr std::array<FilterType, 4> filter_types = {{
+    {"prototype", {"order", "omega_n_radps", "zeta", "omega_b_radps"}},
+    {"butterworth", {"order", "cutoff_radps", "", ""}},
+    {"fir", {"order", "cutoff_hz", "", ""}},
+    {"coefficients", {"b", "a", "", ""}},
+}};
+constexpr std::string_view filter_type_list = "prototype, butterworth, fir or coefficients";
+
+// The type must be known, and every other key one that type takes: a prototype's keys
+// under `type: butterworth` are named as such, not as a missing cutoff_radps.
+void check_filter_keys(const YamlMap& m, const std::string& type) {
+  const FilterType* known = nullptr;
+  for (const FilterType& t : filter_types) {
+    if (t.name == type) known = &t;
+  }
+  if (!known) {
+    m.fail("type",
+           "unknown filter type '" + type + "' (expected " + std::string(filter_type_list) + ")");
+  }
+  std::string takes;
+  for (const std::string_view k : known->keys) {
+    if (!k.empty()) takes += (takes.empty() ? "" : ", ") + std::string(k);
+  }
+  for (const std::string& key : m.keys()) {
+    if (key == "type") continue;
+    bool taken = false;
+    for (const std::string_view k : known->keys) taken = taken || (!k.empty() && k == key);
+    if (!taken) {
+      m.fail("type", "a " + type + " filter takes " + takes + "; '" + key +
+                         "' is not one of them (filter types: " + std::string(filter_type_list) +
+                         ")");
+    }
+  }
+}
+
 FilterCascade design_filter(const YamlMap& m, FilterBand band, const LoadContext& ctx) {
   const auto type = m.get<std::string>("type");
+  check_filter_keys(m, type);
   FilterCascade f;
   if (type == "prototype") {
     const int order = m.get<int>("order");
     if (order < 1 || order > 3) m.fail("order", "prototype order must be 1, 2 or 3");
     const double wn = frequency_key(m, "omega_n_radps", ctx);
-    const double zeta = order >= 2 ? m.positive("zeta") : 0.0;
+    const double zeta = order >= 2 ? m.in_range("zeta", min_zeta, max_zeta) : 0.0;
     const double wb = order == 3 ? frequency_key(m, "omega_b_radps", ctx) : 0.0;
     f = washout_filter(band, order, wn, zeta, wb, ctx.fs);
   } else if (type == "butterworth") {
@@ -67,9 +117,6 @@ FilterCascade design_filter(const YamlMap& m, FilterBand band, const LoadContext
       if (c.a.empty() || c.a[0] == 0.0) m.fail("a", "needs a0 != 0");
       f.stages.push_back(normalised(std::move(c)));
     }
-  } else {
-    m.fail("type", "unknown filter type '" + type +
-                       "' (expected prototype, butterworth, fir or coefficients)");
   }
   return f;
 }
@@ -99,6 +146,10 @@ void require_dc_zeros(const YamlMap& channel, const FilterCascade& f, int needed
 }
 
 PerceptionParams read_perception(const YamlMap& m) {
+  m.expect_only({"canal_long_time_constant_s", "canal_adaptation_time_constant_s", "otolith_gain",
+                 "otolith_lead_time_constant_s", "otolith_long_time_constant_s",
+                 "otolith_short_time_constant_s", "rotation_threshold_degps",
+                 "specific_force_threshold_mps2"});
   PerceptionParams p;
   p.canal_long_time_constant_s =
       m.get_or("canal_long_time_constant_s", p.canal_long_time_constant_s);
@@ -143,6 +194,10 @@ WashoutParams parse_washout(const YamlMap& root, double sample_rate_hz) {
     root.fail("the washout runs at " + number(sample_rate_hz) +
               " Hz; supported rates are 10..2000 Hz");
   }
+  // Unknown keys first, in every section: a misspelt section or channel name is then named
+  // itself instead of surfacing as the section it should have been.
+  root.expect_only({"design_sample_rate_hz", "gravity_mps2", "integrator", "translational", "tilt",
+                    "rotational", "perception"});
   WashoutParams p;
   p.sample_rate_hz = sample_rate_hz;
   LoadContext ctx{sample_rate_hz, root.has("design_sample_rate_hz")};
@@ -166,9 +221,11 @@ WashoutParams parse_washout(const YamlMap& root, double sample_rate_hz) {
   }
 
   const YamlMap translational = root.map("translational");
+  translational.expect_only({"x", "y", "z"});
   const std::array<const char*, 3> xyz = {"x", "y", "z"};
   for (std::size_t i = 0; i < 3; ++i) {
     const YamlMap ch = translational.map(xyz[i]);
+    ch.expect_only({"scale", "limit_mps2", "high_pass"});
     p.translational[i] = read_gain(ch, "limit_mps2", 1.0);
     p.translational_high_pass[i] = read_filter(ch.map("high_pass"), FilterBand::high_pass, ctx);
     require_dc_zeros(ch, p.translational_high_pass[i], 2,
@@ -179,10 +236,12 @@ WashoutParams parse_washout(const YamlMap& root, double sample_rate_hz) {
   translational.finish();
 
   const YamlMap tilt = root.map("tilt");
+  tilt.expect_only({"rate_limit_degps", "angle_limit_deg", "x", "y"});
   p.tilt_rate_limit_radps = tilt.in_range("rate_limit_degps", 0.1, 30.0) * units::deg;
   p.tilt_angle_limit_rad = tilt.in_range("angle_limit_deg", 0.0, 30.0) * units::deg;
   for (std::size_t i = 0; i < 2; ++i) {
     const YamlMap ch = tilt.map(xyz[i]);
+    ch.expect_only({"scale", "limit_mps2", "low_pass"});
     p.tilt[i] = read_gain(ch, "limit_mps2", 1.0);
     const YamlMap lp = ch.map("low_pass");
     p.tilt_low_pass[i] = read_filter(lp, FilterBand::low_pass, ctx);
@@ -195,9 +254,11 @@ WashoutParams parse_washout(const YamlMap& root, double sample_rate_hz) {
   tilt.finish();
 
   const YamlMap rotational = root.map("rotational");
+  rotational.expect_only({"roll", "pitch", "yaw"});
   const std::array<const char*, 3> rpy = {"roll", "pitch", "yaw"};
   for (std::size_t i = 0; i < 3; ++i) {
     const YamlMap ch = rotational.map(rpy[i]);
+    ch.expect_only({"scale", "limit_degps", "high_pass"});
     p.rotational[i] = read_gain(ch, "limit_degps", units::deg);
     p.rotational_high_pass[i] = read_filter(ch.map("high_pass"), FilterBand::high_pass, ctx);
     require_dc_zeros(ch, p.rotational_high_pass[i], 1,

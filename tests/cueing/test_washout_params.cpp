@@ -100,10 +100,48 @@ TEST_CASE("bad washout files are rejected naming file, line and key") {
     CHECK(e.find("tilt.x.low_pass.omega_n_radps: ") != std::string::npos);
     CHECK(error_of(bad, 200.0).empty());  // fine at a higher rate
   }
-  SUBCASE("a negative damping ratio") {
-    const std::string e = error_of(replaced(good, "zeta: 1.0", "zeta: -0.2"));
-    CHECK(e.find("test.yaml:2: translational.x.high_pass.zeta: must be positive") !=
-          std::string::npos);
+  SUBCASE("a damping ratio outside [0.05, 10], negative included") {
+    for (const char* zeta : {"-0.2", "1e-12", "0.049", "10.01", "1e12"}) {
+      CAPTURE(zeta);
+      CHECK(error_of(replaced(good, "zeta: 1.0", std::string("zeta: ") + zeta)) ==
+            "test.yaml:2: translational.x.high_pass.zeta: must lie in [0.05, 10] (got " +
+                std::string(zeta == std::string("1e-12")  ? "1e-12"
+                            : zeta == std::string("1e12") ? "1e+12"
+                                                          : zeta) +
+                ")");
+    }
+    CHECK(error_of(replaced(good, "zeta: 1.0", "zeta: 0.05")).empty());
+    CHECK(error_of(replaced(good, "zeta: 1.0", "zeta: 10")).empty());
+  }
+  SUBCASE("a filter type given the keys of another names the type and the stray key") {
+    const std::string bad =
+        replaced(good, "{type: prototype, order: 3,", "{type: butterworth, order: 3,");
+    CHECK(error_of(bad) ==
+          "test.yaml:2: translational.x.high_pass.type: a butterworth filter takes order, "
+          "cutoff_radps; 'omega_n_radps' is not one of them (filter types: prototype, "
+          "butterworth, fir or coefficients)");
+    CHECK(error_of(with_filter(good, "  yaw:", "{type: butterworth, order: 2, cutoff_radps: 1}"))
+              .empty());
+  }
+  SUBCASE("an unknown filter type names the key type and the known types") {
+    CHECK(error_of(with_filter(good, "  yaw:", "{type: chebyshev, order: 2, cutoff_radps: 1}")) ==
+          "test.yaml:" + std::to_string(line_of(good, "  yaw:")) +
+              ": rotational.yaw.high_pass.type: unknown filter type 'chebyshev' (expected "
+              "prototype, butterworth, fir or coefficients)");
+  }
+  SUBCASE("a misspelt channel or section is named, not reported as the one missing") {
+    // U+1E8B (x with a dot above) in place of x.
+    CHECK(error_of(replaced(good, "  x: {scale: 1, limit_mps2: 20,",
+                            "  \xe1\xba\x8b: {scale: 1, limit_mps2: 20,")) ==
+          "test.yaml:2: translational.\xe1\xba\x8b: unknown key (expected x, y, z)");
+    CHECK(error_of(replaced(good, "rotational:", "rotationnal:")) ==
+          "test.yaml:" + std::to_string(line_of(good, "rotational:")) +
+              ": rotationnal: unknown key (expected design_sample_rate_hz, gravity_mps2, "
+              "integrator, translational, tilt, rotational, perception)");
+    CHECK(error_of(replaced(good, "  x: {scale: 1, limit_mps2: 20,",
+                            "  x: {scale: 1, limit_mps: 20,")) ==
+          "test.yaml:2: translational.x.limit_mps: unknown key (expected scale, limit_mps2, "
+          "high_pass)");
   }
   SUBCASE("a tilt low-pass that does not pass DC") {
     const std::string bad =
