@@ -12,6 +12,10 @@
 namespace aw::platform {
 namespace {
 
+// Angles of the file (headings of joints and servo arms) lie within one turn either way:
+// every direction is reachable so, and 1e300 deg is a typo whose cosine means nothing.
+constexpr double max_heading_deg = 360.0;
+
 // A ring of six joints, either
 //     radius_m: 0.08   angles_deg: [6 numbers]   z_m: 0   (optional)
 // or  joints: [{x_m: .., y_m: .., z_m: ..}, ... six]
@@ -27,7 +31,8 @@ Joints read_joints(const YamlMap& ring) {
     }
   } else {
     const double radius = ring.positive("radius_m");
-    const std::array<double, kLegs> angles = ring.array<kLegs>("angles_deg");
+    const std::array<double, kLegs> angles =
+        ring.array<kLegs>("angles_deg", -max_heading_deg, max_heading_deg);
     const double z = ring.get_or("z_m", 0.0);
     for (std::size_t i = 0; i < kLegs; ++i) {
       const double theta = units::from_deg(angles[i]);
@@ -101,7 +106,8 @@ RotaryServos read_servos(const YamlMap& act) {
   if (list.size() != kLegs) list.fail("expected 6 servos, got " + std::to_string(list.size()));
   for (std::size_t i = 0; i < kLegs; ++i) {
     const YamlMap m = list.map(i);
-    sv.arm_plane_angle_rad[i] = units::from_deg(m.get<double>("arm_plane_angle_deg"));
+    sv.arm_plane_angle_rad[i] =
+        units::from_deg(m.in_range("arm_plane_angle_deg", -max_heading_deg, max_heading_deg));
     sv.arm_plane_cos[i] = std::cos(sv.arm_plane_angle_rad[i]);
     sv.arm_plane_sin[i] = std::sin(sv.arm_plane_angle_rad[i]);
     sv.channels[i] = read_channel(m);

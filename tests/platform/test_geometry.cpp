@@ -181,6 +181,48 @@ actuator:
         std::string::npos);
 }
 
+TEST_CASE("angles of a platform file lie within one turn either way") {
+  CHECK(error_of(replaced(kLinear, "[-10, 10, 110, 130, 230, 250]",
+                          "[1e300, 10, 110, 130, 230, 250]")) ==
+        "rig.yaml:5: base.angles_deg: number 1 of 6 must lie in [-360, 360] (got 1e+300)");
+  CHECK(error_of(
+            replaced(kLinear, "[-50, 50, 70, 170, 190, 290]", "[-50, 50, 70, 170, 190, 360.5]")) ==
+        "rig.yaml:8: platform.angles_deg: number 6 of 6 must lie in [-360, 360] (got 360.5)");
+  // -350 deg is +10 deg: the same ring, accepted.
+  CHECK(error_of(replaced(kLinear, "[-10, 10, 110, 130, 230, 250]",
+                          "[-10, -350, 110, 130, 230, 250]")) == "");
+  const Geometry a = parse_geometry(kLinear, "rig.yaml");
+  const Geometry b = parse_geometry(
+      replaced(kLinear, "[-10, 10, 110, 130, 230, 250]", "[-10, -350, 110, 130, 230, 250]"),
+      "rig.yaml");
+  CHECK((a.base_w_m[1] - b.base_w_m[1]).norm() < 1e-12);
+  const std::string servo = R"(name: servo rig
+head_offset_m: [0, 0, -0.08]
+base: {radius_m: 0.08, angles_deg: [-20, 20, 100, 140, 220, 260]}
+platform: {radius_m: 0.06, angles_deg: [-45, 45, 75, 165, 195, 285]}
+max_condition_number: 60
+actuator:
+  type: rotary_servo
+  arm_length_m: 0.025
+  rod_length_m: 0.11
+  min_angle_deg: -60
+  max_angle_deg: 60
+  max_speed_dps: 428.6
+  max_acceleration_dps2: 4000
+  servos:
+    - {arm_plane_angle_deg: -110, channel: 0, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
+    - {arm_plane_angle_deg: 110, channel: 1, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
+    - {arm_plane_angle_deg: 10, channel: 2, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
+    - {arm_plane_angle_deg: 230, channel: 3, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
+    - {arm_plane_angle_deg: 130, channel: 4, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
+    - {arm_plane_angle_deg: 350, channel: 5, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
+)";
+  CHECK(error_of(servo).empty());
+  CHECK(error_of(replaced(servo, "arm_plane_angle_deg: 350", "arm_plane_angle_deg: -1e300")) ==
+        "rig.yaml:20: actuator.servos[5].arm_plane_angle_deg: must lie in [-360, 360] (got "
+        "-1e+300)");
+}
+
 TEST_CASE("a missing file is an error naming the file") {
   try {
     load_geometry("data/platform/no-such-platform.yaml");
