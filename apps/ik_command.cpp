@@ -7,9 +7,10 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -131,14 +132,20 @@ void draw_svg(const std::string& file, const pf::Geometry& g, const pf::Pose& po
     const auto [hx, hy] = page(pf::head_position_w_m(g, pose));
     body += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"#208020\"/>\n", hx, hy);
   }
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file);
-  out << fmt::format(
+  const std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
       "viewBox=\"0 0 {0} {1}\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n{2}"
       "</svg>\n",
       2 * size + 20, size, body);
-  if (!out) throw std::runtime_error("cannot write " + file);
+  // stdio rather than a stream: each failing call sets errno, so the error can say why.
+  std::FILE* out = std::fopen(file.c_str(), "w");
+  if (!out) throw std::runtime_error("cannot write " + file + ": " + std::strerror(errno));
+  const bool written = std::fwrite(svg.data(), 1, svg.size(), out) == svg.size();
+  const int write_errno = errno;
+  if (std::fclose(out) != 0 || !written) {
+    throw std::runtime_error("cannot write " + file + ": " +
+                             std::strerror(written ? errno : write_errno));
+  }
 }
 
 // --- the pose report ---
@@ -299,6 +306,12 @@ void register_ik_command(CLI::App& app, int& exit_code) {
   ik->add_option("--format", options->format, "output format")
       ->check(CLI::IsMember({"table", "json"}));
   ik->add_option("--draw", options->draw_file, "write an SVG drawing (top and side view)")
+      ->check(CLI::Validator(
+          [](const std::string& path) {
+            return path.empty() ? std::string("needs a file name, not an empty one")
+                                : std::string();
+          },
+          "FILE"))
       ->needs(pose);
   ik->add_option("--grid", options->grid, "grid points per axis of the workspace sweeps")
       ->check(CLI::Range(2, 200))

@@ -177,6 +177,16 @@ aw_ik_test("--draw writes an SVG with the base, plate, arms and rods in two view
   "^48 lines\n$"
   sh -c "$<TARGET_FILE:aeroworks> ik --platform ${AW_MODEL} --pose 0 0 0 0 0 10deg --draw ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg >/dev/null && python3 -c \"print(len(__import__('xml.dom.minidom').dom.minidom.parse(__import__('sys').argv[1]).getElementsByTagName('line')), 'lines')\" ${CMAKE_CURRENT_BINARY_DIR}/ik-draw.svg")
 
+# An empty --draw path is refused (it used to write nothing and exit 0); one that cannot be
+# written says why. Through the shell: an empty argument does not survive a CMake list
+# (and no ";" either: the function would split the command there).
+aw_ik_test("refuses an empty --draw path"
+  "--draw: needs a file name, not an empty one.*exit=[1-9]"
+  sh -c "$<TARGET_FILE:aeroworks> ik --platform ${AW_MODEL} --pose 0 0 0 0 0 0 --draw '' 2>&1 || echo exit=$?")
+aw_ik_test("--draw into a missing directory names the system's reason"
+  "cannot write /nonexistent-aeroworks-dir/ik.svg: No such file or directory.*exit=1"
+  sh -c "$<TARGET_FILE:aeroworks> ik --platform ${AW_MODEL} --pose 0 0 0 0 0 0 --draw /nonexistent-aeroworks-dir/ik.svg 2>&1 || echo exit=$?")
+
 # aeroworks run's command line: numbers out of range, NaN included, are refused by name.
 function(aw_run_option_test name expected)
   add_test(NAME "apps: run ${name}" COMMAND aeroworks run data/scenarios/cruise.yaml ${ARGN}
