@@ -4,7 +4,7 @@ aw_add_library(app
   SOURCES
     scenario.cpp frame_pacer.cpp csv_log.cpp plots.cpp signals.cpp status_line.cpp
     motion_supervisor.cpp simulator.cpp run_log.cpp dds_publish.cpp input_sources.cpp
-    realtime.cpp
+    realtime.cpp monitor_line.cpp
   DEPS aeroworks::aircraft aeroworks::cueing aeroworks::platform aeroworks::comms
        aeroworks::comms_dds fmt::fmt)
 

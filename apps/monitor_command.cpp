@@ -1,6 +1,7 @@
 // aeroworks monitor: the reference cockpit display. Subscribes to the simulator's state
 // topics (their meanings: apps/dds_publish.hpp) and prints a live line a few times a second.
 #include "apps/commands.hpp"
+#include "apps/monitor_line.hpp"
 
 #include <fmt/core.h>
 #include <fmt/os.h>
@@ -43,8 +44,6 @@ struct MonitorOptions {
   std::string identity = "observer";
 };
 
-constexpr auto deg = aw::units::to_deg;
-
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) {
   interrupted = true;
@@ -74,45 +73,6 @@ struct Latest {
   std::optional<T> value;
   long received = 0;
 };
-
-std::string line(const Latest<AeroWorks_AircraftState>& a, const Latest<AeroWorks_PlatformState>& p,
-                 const Latest<AeroWorks_SimStatus>& s, bool simulator_alive) {
-  std::string out;
-  if (a.value) {
-    const auto& v = *a.value;
-    out += fmt::format(
-        "t {:8.2f} s  alt {:7.1f} m  TAS {:5.1f} m/s  roll {:6.1f} pitch {:5.1f} "
-        "hdg {:5.1f} deg",
-        v.time_s, v.altitude_m, v.airspeed_mps, deg(v.euler_rad[0]), deg(v.euler_rad[1]),
-        deg(v.euler_rad[2]));
-  } else {
-    out += "aircraft: --";
-  }
-  if (p.value) {
-    const auto& v = *p.value;
-    out +=
-        fmt::format(" | pose {:6.3f} {:6.3f} {:6.3f} m {:5.1f} {:5.1f} {:5.1f} deg",
-                    v.position_w_m[0], v.position_w_m[1], v.position_w_m[2],
-                    deg(v.attitude_w_rad[0]), deg(v.attitude_w_rad[1]), deg(v.attitude_w_rad[2]));
-  } else {
-    out += " | platform: --";
-  }
-  const bool com = (s.value && s.value->com_connected) || (p.value && p.value->com_connected);
-  const bool out_of_range =
-      (s.value && s.value->out_of_range) || (p.value && p.value->out_of_range);
-  out += com ? " | COM" : " | ---";
-  if (out_of_range) out += " OUT OF RANGE";
-  if (s.value) {
-    switch (s.value->mode) {
-      case AeroWorks_SIM_RUNNING: break;
-      case AeroWorks_SIM_PAUSED: out += " PAUSE"; break;
-      case AeroWorks_SIM_PARKED: out += " PARKED"; break;
-      case AeroWorks_SIM_FAULT: out += fmt::format(" FAULT: {}", s.value->fault_text); break;
-    }
-  }
-  if (!simulator_alive) out += " | NO SIMULATOR";
-  return out;
-}
 
 int run_monitor(const MonitorOptions& o) {
   dds::DdsConfig config;
@@ -189,7 +149,7 @@ int run_monitor(const MonitorOptions& o) {
       if (heard) {
         const bool alive =
             aircraft.liveliness().alive_writers + status.liveliness().alive_writers > 0;
-        fmt::print("{}\n", line(a, p, s, alive));
+        fmt::print("{}\n", monitor_line(a.value, p.value, s.value, alive));
         std::fflush(stdout);
         if (o.count > 0 && ++lines >= o.count) break;
       }

@@ -9,7 +9,7 @@ set_tests_properties("apps: --help lists the program" PROPERTIES
 
 aw_add_test_suite(apps
   SOURCES test_scenario.cpp test_frame_pacer.cpp test_csv_log.cpp test_status_line.cpp test_motion_supervisor.cpp
-          test_input_sources.cpp test_dds_publish.cpp
+          test_input_sources.cpp test_dds_publish.cpp test_monitor_line.cpp
   DEPS aeroworks::app)
 
 # aeroworks trim, as a user runs it.

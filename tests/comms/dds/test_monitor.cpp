@@ -1,13 +1,17 @@
 // `aeroworks monitor` against a publisher in another process, both on loopback.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
 
+#include "comms/dds/endpoint.hpp"
 #include "tests/comms/dds/dds_test_support.hpp"
 
 namespace dds = aw::comms::dds;
@@ -94,4 +98,40 @@ TEST_CASE("aeroworks monitor exits non-zero when nothing is heard") {
   t::ChildProcess monitor(monitor_command(config, {"--duration", "0.5"}), loopback_env());
   CHECK(monitor.wait_exit(10s) == 3);
   CHECK(monitor.output().empty());
+}
+
+TEST_CASE("aeroworks monitor shows a peer's escape bytes and absurd numbers as inert text") {
+  const dds::DdsConfig config = t::loopback_test_config("monitor-hostile");
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
+                                    ("aw-monitor-hostile-" + std::to_string(getpid()) + ".csv");
+  const dds::Participant participant(config);
+  const dds::Writer<AeroWorks_SimStatus> writer(participant);
+  AeroWorks_SimStatus s{};
+  s.time_s = 1e308;
+  s.mode = AeroWorks_SIM_FAULT;
+  s.frame_rate_hz = std::nan("");
+  s.frame_compute_s = -std::numeric_limits<double>::infinity();
+  // Sets the terminal's title (OSC ... BEL), moves to a new line, clears the screen.
+  std::strncpy(s.fault_text, "\x1b]0;owned\x07\r\nX\x1b[2J", sizeof s.fault_text - 1);
+  writer.write(s);  // transient-local: the monitor receives it when it joins
+
+  t::ChildProcess monitor(
+      monitor_command(config, {"--count", "1", "--duration", "10", "--record", csv.string()}),
+      loopback_env());
+  REQUIRE(monitor.wait_exit(15s) == 0);
+  CHECK(monitor.output() == "aircraft: -- | platform: -- | --- FAULT: ?]0;owned???X?[2J\n");
+
+  // The record stays one row of five cells per number, non-finite values spelt as such.
+  std::ifstream in(csv);
+  std::map<std::string, std::string> value_of;
+  for (std::string row; std::getline(in, row);) {
+    CHECK(std::count(row.begin(), row.end(), ',') == 4);
+    const auto field_at = row.rfind(',', row.rfind(',') - 1);
+    value_of[row.substr(field_at + 1, row.rfind(',') - field_at - 1)] =
+        row.substr(row.rfind(',') + 1);
+  }
+  CHECK(value_of["time_s"] == "1e+308");
+  CHECK(value_of["frame_rate_hz"] == "nan");
+  CHECK(value_of["frame_compute_s"] == "-inf");
+  std::filesystem::remove(csv);
 }
