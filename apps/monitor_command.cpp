@@ -20,6 +20,7 @@
 #include <string_view>
 
 #include "common/units.hpp"
+#include "comms/dds/cyclone_log.hpp"
 #include "comms/dds/endpoint.hpp"
 #include "comms/dds/fields.hpp"
 
@@ -163,6 +164,13 @@ int run_monitor(const MonitorOptions& o) {
              "aeroworks monitor: received AircraftState {}, MotionCue {}, PlatformState {}, "
              "SimStatus {}, inputs {}\n",
              a.received, m.received, p.received, s.received, inputs);
+  const comms::dds::CycloneLogCounts log = comms::dds::cyclone_log_counts();
+  if (log.messages > log.shown) {
+    fmt::print(stderr,
+               "aeroworks monitor: Cyclone DDS: {} messages, {} shown ({} of them samples that "
+               "could not be deserialized: malformed, and dropped)\n",
+               log.messages, log.shown, log.malformed_samples);
+  }
   if (total == 0) {
     fmt::print(stderr, "aeroworks monitor: nothing heard on domain {}, partition '{}'\n", o.domain,
                o.partition);

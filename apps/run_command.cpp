@@ -5,6 +5,7 @@
 // (DDS ControlInput > joystick > script) or its cue from a DDS MotionInput, writes log.csv,
 // plots and summary.json in --out, parks the platform at the end or on SIGINT/SIGTERM.
 #include <fmt/core.h>
+#include <poll.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -32,6 +33,7 @@
 #include "apps/status_line.hpp"
 #include "aw/version.hpp"
 #include "common/units.hpp"
+#include "comms/dds/cyclone_log.hpp"
 #include "comms/dds/participant.hpp"
 #include "comms/joystick.hpp"
 #include "comms/maestro_link.hpp"
@@ -188,7 +190,9 @@ struct RunningSpread {
 
 // The terminal's two streams, which a reader that goes away (a closed pipe or terminal)
 // must not stop the run through: the first write that fails silences its stream for the
-// rest of the run, and the platform goes on to park as it would have.
+// rest of the run, and the platform goes on to park as it would have. Inside the frame
+// loop a stream is not waited for either: a line a pipe nobody reads has no room for is
+// dropped and counted, and the loop keeps its pace.
 class Console {
  public:
   template <class... Args>
@@ -199,12 +203,24 @@ class Console {
   void err(fmt::format_string<Args...> format, Args&&... args) {
     write(stderr, err_ok_, fmt::format(format, std::forward<Args>(args)...));
   }
+  void set_never_waits(bool on) { never_waits_ = on; }
+  std::uint64_t dropped() const { return dropped_; }
 
  private:
-  static void write(std::FILE* f, bool& ok, const std::string& text) {
-    if (ok) ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  void write(std::FILE* f, bool& ok, const std::string& text) {
+    if (!ok) return;
+    if (never_waits_) {
+      pollfd p{fileno(f), POLLOUT, 0};
+      if (!(::poll(&p, 1, 0) == 1 && (p.revents & POLLOUT) != 0)) {
+        ++dropped_;
+        return;
+      }
+    }
+    ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
   }
   bool out_ok_ = true, err_ok_ = true;
+  bool never_waits_ = false;
+  std::uint64_t dropped_ = 0;
 };
 
 int run(const RunOptions& o) {
@@ -349,7 +365,27 @@ int run(const RunOptions& o) {
     console.err("{}aeroworks run: t {:.2f} s: {}\n", terminal ? "\r\x1b[K" : "", t_s, text);
   };
   const auto note = [&](double t_s, const std::string& text) { record(input_events, t_s, text); };
+  // Cyclone DDS's own messages (comms/dds/cyclone_log.hpp): the first few are on stderr as
+  // Cyclone wrote them; the rest are said here as counts, at most every 5 s of frame time.
+  nlohmann::json dds_events = nlohmann::json::array();
+  std::uint64_t dds_messages_said = 0;
+  double next_dds_check = 0.0, next_dds_report = 0.0;
+  const auto report_dds_log = [&](double t_s, bool last) {
+    if (!participant || (!last && t_s < next_dds_check)) return;
+    next_dds_check = t_s + 1.0;
+    const comms::dds::CycloneLogCounts c = comms::dds::cyclone_log_counts();
+    if (c.messages <= std::max(dds_messages_said, c.shown) || (!last && t_s < next_dds_report)) {
+      return;
+    }
+    next_dds_report = t_s + 5.0;
+    dds_messages_said = c.messages;
+    record(dds_events, t_s,
+           fmt::format("Cyclone DDS: {} messages since the start, {} shown ({} of them samples "
+                       "that could not be deserialized: malformed, and dropped)",
+                       c.messages, c.shown, c.malformed_samples));
+  };
 
+  console.set_never_waits(true);
   for (double t = 0.0;; t += dt) {
     if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen ||
                      !log_error.empty())) {
@@ -428,6 +464,7 @@ int run(const RunOptions& o) {
       }
     }
     const FrameOutput& f = sim.frame(controls, external);
+    report_dds_log(f.t_s, false);
     if (maestro) {
       maestro->service();
       // A serial link that fails, is lost or comes back: said on stderr with its reason.
@@ -515,6 +552,7 @@ int run(const RunOptions& o) {
   const double wall_s = monotonic_s() - wall_start;
   const double cpu_s = process_cpu_s() - cpu_start;
   leave_realtime(scheduling);
+  console.set_never_waits(false);
   if (!o.quiet && terminal) console.out("\n");
 
   // summary.json: what a reviewer of the run wants on one page.
@@ -547,6 +585,8 @@ int run(const RunOptions& o) {
       sim.setup().geometry.type == platform::ActuatorType::rotary_servo ? "rad/s" : "m/s";
   s["cue_scores"] = scores_json(sim.cue_scores());
   s["washout_faults"] = sim.last().washout.fault_count;
+  // Status and event lines a stdout or stderr without room could not take in the loop.
+  s["console_lines_dropped"] = console.dropped();
   const auto stats = sim.integrator_stats();
   s["integrator"] = {{"steps", stats.steps},
                      {"rhs_evaluations", stats.rhs_evaluations},
@@ -595,6 +635,12 @@ int run(const RunOptions& o) {
                 {"status_written", publisher->status_written()},
                 {"write_errors", publisher->write_errors()},
                 {"publish", timing_json(summarize(publish_s))}};
+    report_dds_log(sim.last().t_s, true);
+    const comms::dds::CycloneLogCounts c = comms::dds::cyclone_log_counts();
+    s["dds"]["cyclone_messages"] = c.messages;
+    s["dds"]["malformed_samples"] = c.malformed_samples;
+    s["dds"]["first_malformed"] = c.first_malformed;
+    s["dds"]["events"] = dds_events;
   }
   nlohmann::json failed = nlohmann::json::array();
   for (const ExpectCheck& c : checks) {

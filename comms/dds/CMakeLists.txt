@@ -23,7 +23,7 @@ else()
 endif()
 
 aw_add_library(comms_dds
-  SOURCES check.cpp qos.cpp participant.cpp input_validation.cpp security.cpp
+  SOURCES check.cpp qos.cpp participant.cpp input_validation.cpp security.cpp cyclone_log.cpp
   DEPS aeroworks::common aeroworks_dds_types CycloneDDS::ddsc)
 target_compile_definitions(aeroworks_comms_dds PRIVATE
   AW_DDS_SECURITY_DIR="${aw_dds_security_dir}")

@@ -6,6 +6,7 @@
 
 #include "aw/version.hpp"
 #include "comms/dds/check.hpp"
+#include "comms/dds/cyclone_log.hpp"
 #include "comms/dds/qos.hpp"
 
 namespace aw::comms::dds {
@@ -14,6 +15,7 @@ namespace {
 // dds_create_domain() may be called once per domain id and process; participants of the
 // same id share that domain, which lives as long as one of them does.
 std::shared_ptr<Entity> acquire_domain(dds_domainid_t id, const std::string& config) {
+  capture_cyclone_log();  // before the domain starts its threads
   static std::mutex mutex;
   static std::map<dds_domainid_t, std::weak_ptr<Entity>> domains;
   const std::lock_guard lock(mutex);

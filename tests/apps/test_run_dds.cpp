@@ -292,3 +292,42 @@ TEST_CASE("out-of-range ControlInput samples are rejected, counted and never fly
   CHECK(s["inputs"]["dds_control"]["rejected_by_fault"]["out of range"] ==
         s["inputs"]["dds_control"]["rejected"]);
 }
+
+TEST_CASE("a flood of malformed samples is counted, and neither floods stderr nor stops the run") {
+  // A cockpit flying the run, and a second writer sending 2000 samples a second that no
+  // reader can deserialize. Cyclone DDS says so once per sample; the run shows the first
+  // few of those messages, counts the rest, and keeps flying on the good samples.
+  const dds::DdsConfig config = t::loopback_test_config("run-malformed");
+  const auto dir = out_dir("dds-malformed");
+  t::ChildProcess good(t::peer_command(config, {"--topics", "control", "--roll-stick", "0",
+                                                "--rate-hz", "50", "--duration-s", "0"}));
+  t::ChildProcess bad(t::peer_command(config, {"--topics", "control", "--bad", "malformed",
+                                               "--rate-hz", "2000", "--duration-s", "0"}));
+  REQUIRE(good.wait_for_line("ready", 5s));
+  REQUIRE(bad.wait_for_line("ready", 5s));
+  std::string shell = "exec";
+  for (const std::string& a : run_command(config, "cruise.yaml", dir, {"--duration", "4"}))
+    shell += " '" + a + "'";
+  const auto err = dir / "stderr.txt";
+  shell += " 2>'" + err.string() + "'";
+  t::ChildProcess run({"/bin/sh", "-c", shell});
+  REQUIRE(run.wait_exit(40s) == 0);
+  std::ifstream in(err);
+  int cyclone_lines = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("cyclonedds: ", 0) == 0) ++cyclone_lines;
+  }
+  CHECK(cyclone_lines > 0);
+  CHECK(cyclone_lines <= 10);
+  const auto s = summary(dir);
+  CHECK(s["dds"]["malformed_samples"].get<long>() > 1000);
+  CHECK(s["dds"]["cyclone_messages"].get<long>() >= s["dds"]["malformed_samples"].get<long>());
+  CHECK(s["dds"]["first_malformed"].get<std::string>().find("AeroWorks_ControlInput") !=
+        std::string::npos);
+  REQUIRE_FALSE(s["dds"]["events"].empty());
+  CHECK(s["dds"]["events"].back()["event"].get<std::string>().find("could not be deserialized") !=
+        std::string::npos);
+  // The good writer flew the whole run: never lost, most of its samples taken.
+  CHECK(s["inputs"]["lost"] == 0);
+  CHECK(s["inputs"]["dds_control"]["accepted"].get<long>() > 100);
+}

@@ -2,6 +2,7 @@
 // sample_values.hpp on the chosen topics at a fixed rate, prints "ready" once its writers
 // exist, and exits after --duration-s (or runs until killed with --duration-s 0).
 //   --bad nan|stick|stale  publish ControlInput / MotionInput samples that must be rejected
+//   --bad malformed        ... or that cannot be deserialized: a boolean (pause) sent as 2
 //   --secure-dir D --identity N  join a secured domain with identity N from directory D
 //   --throttle X           the throttle of its ControlInput samples (tells writers apart)
 //   --roll-stick X         ControlInput of a cockpit in flight: roll stick X, pitch stick,
@@ -17,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <string>
@@ -58,11 +60,20 @@ void spoil(AeroWorks_ControlInput& c, const std::string& bad) {
   if (bad == "nan") c.roll_stick = std::numeric_limits<double>::quiet_NaN();
   if (bad == "stick") c.pitch_stick = 1.5;
   if (bad == "stale") c.stamp_ns -= 2'000'000'000;
+  if (bad == "malformed") {
+    // CDR has a boolean as one byte, 0 or 1; a reader refuses the sample at any other.
+    const unsigned char two = 2;
+    std::memcpy(&c.pause, &two, 1);
+  }
 }
 void spoil(AeroWorks_MotionInput& m, const std::string& bad) {
   if (bad == "nan") m.f_head_body_mps2[1] = std::numeric_limits<double>::quiet_NaN();
   if (bad == "stick") m.omega_head_body_radps[2] = 50.0;
   if (bad == "stale") m.stamp_ns -= 2'000'000'000;
+  if (bad == "malformed") {
+    const unsigned char two = 2;
+    std::memcpy(&m.pause, &two, 1);
+  }
 }
 
 dds::DdsConfig make_config(const Options& o) {
@@ -189,7 +200,8 @@ int main(int argc, char** argv) {
                  "all, or any of aircraft,cue,platform,status,control,motion");
   app.add_option("--rate-hz", o.rate_hz)->check(CLI::Range(0.1, 10000.0));
   app.add_option("--duration-s", o.duration_s, "0: until killed");
-  app.add_option("--bad", o.bad)->check(CLI::IsMember({"none", "nan", "stick", "stale"}));
+  app.add_option("--bad", o.bad)
+      ->check(CLI::IsMember({"none", "nan", "stick", "stale", "malformed"}));
   app.add_option("--strength", o.strength, "ownership strength of the input writers");
   app.add_option("--secure-dir", o.secure_dir);
   app.add_option("--identity", o.identity);
