@@ -41,25 +41,15 @@ double stopping_speed(double a, double dt, double d) {
   return a * dt * (n + 0.5 * m * (m + 1.0)) / (m + 1.0);
 }
 
-// The pose's own IK, kept in ik, gives the commanded actuators (FK found the intended
-// assembly).
-bool reproduces(const Geometry& geometry, const Pose& pose, const PerLeg& q,
-                InverseKinematics& ik) {
-  ik = inverse_kinematics(geometry, pose);
-  const PerLeg positions = actuator_positions(geometry, ik);
-  for (std::size_t i = 0; i < kLegs; ++i) {
-    if (!(std::abs(positions[i] - q[i]) <= 1e-9)) return false;
-  }
-  return true;
-}
-
 // The pose of actuator positions q by forward kinematics from a nearby pose, when it is
-// feasible and its own IK (kept in ik) gives back q.
+// feasible and its own IK (kept in ik) gives back q (FK found the intended assembly).
 bool pose_of(const Geometry& geometry, const PerLeg& q, const Pose& near, Pose& pose,
              InverseKinematics& ik) {
   const ForwardKinematics fk = forward_kinematics(geometry, q, near, {12, 1e-12});
-  if (!fk.ok() || !is_feasible(geometry, fk.pose) || !reproduces(geometry, fk.pose, q, ik)) {
-    return false;
+  if (!fk.ok() || !is_feasible(geometry, fk.pose, ik)) return false;
+  const PerLeg positions = actuator_positions(geometry, ik);
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    if (!(std::abs(positions[i] - q[i]) <= 1e-9)) return false;
   }
   pose = fk.pose;
   return true;
