@@ -29,22 +29,9 @@ foreach(case IN ITEMS
     "an altitude beyond the atmosphere|--altitude 1e308|--altitude: altitude 1e\\+308 m is outside \\[-500, 30000\\] m"
     "a sweep step too small for its span|--altitude 1000 --sweep airspeed=50:1e3:1e-320|--sweep: more than 10000 points"
     "a sweep past the envelope|--altitude 1000 --sweep airspeed=50:1e300:1e200|--sweep: airspeed 1e\\+300 m/s is outside"
-    "a throttle that is not a number|--airspeed 50 --throttle nan|--throttle: Value nan not a number in")
-  string(REPLACE "|" ";" fields "${case}")
-  list(GET fields 0 what)
-  list(GET fields 1 args)
-  list(GET fields 2 expected)
-  separate_arguments(args)
-  add_test(NAME "apps: trim refuses ${what}"
-    COMMAND aeroworks trim --aircraft data/aircraft/c172p.yaml ${args}
-    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-  set_tests_properties("apps: trim refuses ${what}" PROPERTIES
-    PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
-endforeach()
-
-# Numbers beyond what the trim can solve, and options with no effect in the combination
-# given, are refused by option before any point is trimmed (hence the ^).
-foreach(case IN ITEMS
+    "a throttle that is not a number|--airspeed 50 --throttle nan|--throttle: Value nan not a number in"
+    # Numbers beyond what the trim can solve, and options with no effect in the combination
+    # given, are refused by option before any point is trimmed (hence the ^).
     "a sideslip beyond the aerodynamic data|--airspeed 50 --altitude 1000 --sideslip 31deg|^--sideslip: sideslip 31 deg is outside \\[-30, 30\\] deg"
     "a turn rate beyond any sustained turn|--airspeed 50 --altitude 1000 --turn-rate 1e9|^--turn-rate: turn rate [0-9.e+]+ deg/s is outside \\[-60, 60\\] deg/s"
     "a latitude beyond the pole|--airspeed 50 --altitude 1000 --lat 91deg|^--lat: latitude 91 deg is outside \\[-90, 90\\] deg"
@@ -76,6 +63,7 @@ foreach(case IN ITEMS
   set_tests_properties("apps: trim refuses ${what}" PROPERTIES
     PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
 endforeach()
+
 add_test(NAME "apps: trim refuses flaps on an aircraft without flaps"
   COMMAND aeroworks trim --aircraft data/aircraft/f16.yaml --airspeed 150 --flaps 10
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

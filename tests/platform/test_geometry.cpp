@@ -30,6 +30,29 @@ actuator:
   max_acceleration_mps2: 5
 )";
 
+// A desktop servo rig like the thesis's model.
+const std::string kServo = R"(name: servo rig
+head_offset_m: [0, 0, -0.08]
+base: {radius_m: 0.08, angles_deg: [-20, 20, 100, 140, 220, 260]}
+platform: {radius_m: 0.06, angles_deg: [-45, 45, 75, 165, 195, 285]}
+max_condition_number: 60
+actuator:
+  type: rotary_servo
+  arm_length_m: 0.025
+  rod_length_m: 0.11
+  min_angle_deg: -60
+  max_angle_deg: 60
+  max_speed_dps: 428.6
+  max_acceleration_dps2: 4000
+  servos:
+    - {arm_plane_angle_deg: -110, channel: 0, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
+    - {arm_plane_angle_deg: 110, channel: 1, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
+    - {arm_plane_angle_deg: 10, channel: 2, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
+    - {arm_plane_angle_deg: 230, channel: 3, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
+    - {arm_plane_angle_deg: 130, channel: 4, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
+    - {arm_plane_angle_deg: 350, channel: 5, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
+)";
+
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
@@ -141,27 +164,7 @@ TEST_CASE("bad platform files are rejected with file, line and key") {
 }
 
 TEST_CASE("bad servo sections name the servo and the key") {
-  std::string servo = R"(name: servo rig
-head_offset_m: [0, 0, -0.08]
-base: {radius_m: 0.08, angles_deg: [-20, 20, 100, 140, 220, 260]}
-platform: {radius_m: 0.06, angles_deg: [-45, 45, 75, 165, 195, 285]}
-max_condition_number: 60
-actuator:
-  type: rotary_servo
-  arm_length_m: 0.025
-  rod_length_m: 0.11
-  min_angle_deg: -60
-  max_angle_deg: 60
-  max_speed_dps: 428.6
-  max_acceleration_dps2: 4000
-  servos:
-    - {arm_plane_angle_deg: -110, channel: 0, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
-    - {arm_plane_angle_deg: 110, channel: 1, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
-    - {arm_plane_angle_deg: 10, channel: 2, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
-    - {arm_plane_angle_deg: 230, channel: 3, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
-    - {arm_plane_angle_deg: 130, channel: 4, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
-    - {arm_plane_angle_deg: 350, channel: 5, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
-)";
+  std::string servo = kServo;
   CHECK(error_of(servo).empty());
   CHECK(error_of(replaced(servo, "direction: -1}\n    - {arm_plane_angle_deg: 10",
                           "direction: 2}\n    - {arm_plane_angle_deg: 10"))
@@ -196,27 +199,7 @@ TEST_CASE("angles of a platform file lie within one turn either way") {
       replaced(kLinear, "[-10, 10, 110, 130, 230, 250]", "[-10, -350, 110, 130, 230, 250]"),
       "rig.yaml");
   CHECK((a.base_w_m[1] - b.base_w_m[1]).norm() < 1e-12);
-  const std::string servo = R"(name: servo rig
-head_offset_m: [0, 0, -0.08]
-base: {radius_m: 0.08, angles_deg: [-20, 20, 100, 140, 220, 260]}
-platform: {radius_m: 0.06, angles_deg: [-45, 45, 75, 165, 195, 285]}
-max_condition_number: 60
-actuator:
-  type: rotary_servo
-  arm_length_m: 0.025
-  rod_length_m: 0.11
-  min_angle_deg: -60
-  max_angle_deg: 60
-  max_speed_dps: 428.6
-  max_acceleration_dps2: 4000
-  servos:
-    - {arm_plane_angle_deg: -110, channel: 0, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
-    - {arm_plane_angle_deg: 110, channel: 1, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
-    - {arm_plane_angle_deg: 10, channel: 2, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
-    - {arm_plane_angle_deg: 230, channel: 3, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
-    - {arm_plane_angle_deg: 130, channel: 4, neutral_pulse_us: 1500, us_per_deg: 10, direction: 1}
-    - {arm_plane_angle_deg: 350, channel: 5, neutral_pulse_us: 1500, us_per_deg: 10, direction: -1}
-)";
+  const std::string servo = kServo;
   CHECK(error_of(servo).empty());
   CHECK(error_of(replaced(servo, "arm_plane_angle_deg: 350", "arm_plane_angle_deg: -1e300")) ==
         "rig.yaml:20: actuator.servos[5].arm_plane_angle_deg: must lie in [-360, 360] (got "
