@@ -327,7 +327,7 @@ std::string quantity_text(double v, const char* unit) {
 // The load factor (lift over weight) a manoeuvre needs: 1/cos(phi) in a level coordinated
 // turn, cos(gamma) + V theta_dot / g in a pull-up, cos(gamma) otherwise.
 double needed_load_factor(const TrimTarget& t) {
-  constexpr double g = 9.80665;
+  constexpr double g = units::g0;
   if (t.kind == TrimKind::turn) return std::hypot(1.0, t.turn_rate_radps * t.airspeed_mps / g);
   if (t.kind == TrimKind::pull_up)
     return std::cos(t.gamma_rad) + t.airspeed_mps * t.pull_up_radps / g;
@@ -352,7 +352,7 @@ double greatest_load_factor(const Aircraft& aircraft, const Airframe& airframe,
     const double normal = -out.aero.force_b_n.dot(z_w) + thrust * std::sin(c.alpha);
     if (std::isfinite(normal)) best = std::max(best, normal);
   }
-  return best / (aircraft.params.mass.mass_kg * 9.80665);
+  return best / (aircraft.params.mass.mass_kg * units::g0);
 }
 
 // Names the limit that stops a failed trim, from where the search ended; why is the
