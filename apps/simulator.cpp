@@ -276,7 +276,8 @@ const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
     out_.maestro_targets = pf::maestro_targets(g, out_.command.positions);
   }
   out_.motion = supervisor_.state();
-  out_.paused = paused_;
+  // Paused by the run, or by the outside simulator whose cue it follows (its washout holds).
+  out_.paused = paused_ || (external && external->paused);
   out_.frozen = frozen_;
   out_.fault = fault_;
   return out_;

@@ -66,7 +66,7 @@ struct FrameOutput {
   std::array<double, 6> servo_angles_deg{};        // arm angles; 0 for linear actuators
   std::array<std::uint16_t, 6> maestro_targets{};  // quarter-us; 0 for linear actuators
   MotionState motion = MotionState::parked;
-  bool paused = false;
+  bool paused = false;  // by the run, or by the outside simulator of an ExternalCue
   bool frozen = false;  // the aircraft stopped: fault or ground impact
   std::string fault;    // why it is frozen
 };

@@ -26,6 +26,9 @@
 #include <vector>
 
 #include "apps/csv_log.hpp"
+#include "apps/scenario.hpp"
+#include "apps/simulator.hpp"
+#include "common/units.hpp"
 #include "tests/apps/run_log_support.hpp"
 
 using aw::apps::CsvTable;
@@ -464,4 +467,36 @@ TEST_CASE("a serial port that cannot be opened is named with the reason, and the
         "directory; retrying");
   CHECK(serial["frames_sent"] == 0);
   CHECK(serial["connected_at_end"] == false);
+}
+
+TEST_CASE("an outside simulator's pause holds the platform and shows as paused") {
+  // The cruise's setup with its cue from outside: a 2 m/s^2 surge onset, paused from 4 to
+  // 5 s (after the 3 s rise from park). While paused the washout holds its output and the
+  // frame says paused, as the status line, the log and SimStatus then do.
+  using aw::apps::ExternalCue;
+  using aw::apps::Simulator;
+  Simulator sim(
+      aw::apps::load_run_setup(aw::apps::load_scenario(source / "data/scenarios/cruise.yaml")));
+  sim.engage();
+  const double dt = sim.dt_s();
+  ExternalCue cue;
+  cue.f_head_b_mps2 = {2.0, 0.0, -aw::units::g0};
+  double x_at_pause = 0.0;
+  int paused_frames = 0, moved_while_paused = 0, paused_outside = 0;
+  for (int k = 0; k * dt < 6.0; ++k) {
+    const double t = k * dt;
+    cue.paused = t >= 4.0 && t < 5.0;
+    const aw::apps::FrameOutput& f = sim.frame(aw::aircraft::ControlInputs{}, cue);
+    if (cue.paused) {
+      ++paused_frames;
+      if (paused_frames == 1) x_at_pause = f.washout.pose.p_w_m.x();
+      if (f.washout.pose.p_w_m.x() != x_at_pause) ++moved_while_paused;
+      CHECK(f.paused);
+    } else if (f.paused) {
+      ++paused_outside;
+    }
+  }
+  CHECK(paused_frames == 40);
+  CHECK(moved_while_paused == 0);
+  CHECK(paused_outside == 0);
 }
