@@ -30,18 +30,12 @@ constexpr double min_mass_kg = 1e-3;
 // force (omega x omega x r, alpha x r) is an artefact of a typo, not of the flight.
 constexpr double max_head_from_cg_m = 50.0;
 
-std::string format_length(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 void check_head_near_cg(const YamlMap& root, const AircraftParams& params, const char* cg_from) {
   const double d = params.pilot_head_b_m().norm();
   if (!(d <= max_head_from_cg_m)) {
-    root.fail("pilot_head_m", "is " + format_length(d) + " m from the CG (" + cg_from +
+    root.fail("pilot_head_m", "is " + format_number(d) + " m from the CG (" + cg_from +
                                   "); the pilot's head must be within " +
-                                  format_length(max_head_from_cg_m) + " m of it");
+                                  format_number(max_head_from_cg_m) + " m of it");
   }
 }
 
@@ -88,8 +82,8 @@ MassProperties read_mass(const YamlMap& root) {
   // Bounds far past any aircraft (an An-225 is 640 t, an A380's yaw inertia 1e8 kg m^2).
   mass.mass_kg = section.positive("mass_kg", 1e6);
   if (mass.mass_kg < min_mass_kg) {
-    section.fail("mass_kg", "must be at least " + format_length(min_mass_kg) + " kg (got " +
-                                format_length(mass.mass_kg) + ")");
+    section.fail("mass_kg", "must be at least " + format_number(min_mass_kg) + " kg (got " +
+                                format_number(mass.mass_kg) + ")");
   }
   mass.cg_ref_m = reference_point(section, "cg_m");
   const YamlMap in = section.map("inertia");
@@ -169,9 +163,9 @@ Aircraft load_aircraft(const std::filesystem::path& file, std::optional<double> 
     const double le_x = reference.array<3>("mac_leading_edge_m")[0];
     const double cg_x = le_x - *xcg_mac * reference.positive("chord_m");
     if (!(std::abs(cg_x) <= max_reference_offset_m)) {
-      reference.fail("mac_leading_edge_m", "puts the CG at x = " + format_length(cg_x) +
+      reference.fail("mac_leading_edge_m", "puts the CG at x = " + format_number(cg_x) +
                                                " m; it must lie within " +
-                                               format_length(max_reference_offset_m) + " m");
+                                               format_number(max_reference_offset_m) + " m");
     }
     aircraft.params.mass.cg_ref_m.x() = cg_x;
     check_head_near_cg(root, aircraft.params, "moved along x by the MAC fraction");

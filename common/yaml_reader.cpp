@@ -23,15 +23,11 @@ void throw_at(const std::string& file, int line, const std::string& path, const 
 
 }  // namespace detail
 
-namespace {
-
 std::string format_number(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
 }
-
-}  // namespace
 
 YamlMap YamlMap::load_file(const std::filesystem::path& file) {
   // A device or a pipe (/dev/zero, a FIFO) would be read without end: only files are data.

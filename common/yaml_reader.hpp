@@ -33,6 +33,9 @@ class YamlError : public std::runtime_error {
 
 class YamlList;
 
+// A number as the messages about data files write it (iostream's default: 0.05, 1e+06).
+std::string format_number(double v);
+
 class YamlMap {
  public:
   // Parses a file; throws YamlError naming the file (and line) when it cannot be read, is

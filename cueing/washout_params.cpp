@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -14,12 +13,6 @@
 namespace aw::cueing {
 
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 struct LoadContext {
   double fs = 40.0;
@@ -32,8 +25,8 @@ double frequency_key(const YamlMap& m, std::string_view key, const LoadContext& 
   const double w = m.positive(key);
   const double w_max = 2.0 * std::numbers::pi * ctx.fs / 4.0;
   if (w >= w_max) {
-    m.fail(key, number(w) + " rad/s is not below a quarter of the " + number(ctx.fs) +
-                    " Hz sample rate (" + number(w_max) + " rad/s)");
+    m.fail(key, format_number(w) + " rad/s is not below a quarter of the " + format_number(ctx.fs) +
+                    " Hz sample rate (" + format_number(w_max) + " rad/s)");
   }
   return w;
 }
@@ -191,7 +184,7 @@ PerceptionParams read_perception(const YamlMap& m) {
 
 WashoutParams parse_washout(const YamlMap& root, double sample_rate_hz) {
   if (!(std::isfinite(sample_rate_hz) && sample_rate_hz >= 10.0 && sample_rate_hz <= 2000.0)) {
-    root.fail("the washout runs at " + number(sample_rate_hz) +
+    root.fail("the washout runs at " + format_number(sample_rate_hz) +
               " Hz; supported rates are 10..2000 Hz");
   }
   // Unknown keys first, in every section: a misspelt section or channel name is then named
@@ -204,9 +197,9 @@ WashoutParams parse_washout(const YamlMap& root, double sample_rate_hz) {
   if (ctx.has_design_rate) {
     const double design = root.positive("design_sample_rate_hz");
     if (std::abs(design - sample_rate_hz) > 1e-9 * design) {
-      root.fail("design_sample_rate_hz", "this set was designed for " + number(design) +
+      root.fail("design_sample_rate_hz", "this set was designed for " + format_number(design) +
                                              " Hz but the washout runs at " +
-                                             number(sample_rate_hz) + " Hz");
+                                             format_number(sample_rate_hz) + " Hz");
     }
   }
   p.gravity_mps2 = root.get_or("gravity_mps2", p.gravity_mps2);
@@ -247,7 +240,7 @@ WashoutParams parse_washout(const YamlMap& root, double sample_rate_hz) {
     p.tilt_low_pass[i] = read_filter(lp, FilterBand::low_pass, ctx);
     if (std::abs(dc_gain(p.tilt_low_pass[i]) - 1.0) > 1e-6) {
       ch.fail("low_pass", "the tilt low-pass must have unit DC gain (got " +
-                              number(dc_gain(p.tilt_low_pass[i])) + ")");
+                              format_number(dc_gain(p.tilt_low_pass[i])) + ")");
     }
     ch.finish();
   }

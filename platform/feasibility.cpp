@@ -107,6 +107,11 @@ namespace {
 // no attitude anyone meant.
 constexpr double max_turns_rad = 4.0 * std::numbers::pi;
 
+bool beyond_two_turns(const Pose& p) {
+  return std::max({std::abs(p.roll_rad), std::abs(p.pitch_rad), std::abs(p.yaw_rad)}) >
+         max_turns_rad;
+}
+
 Pose clamp_to_box(const Geometry& geometry, const Pose& request) {
   const double bound = reach_bound_m(geometry);
   const Eigen::Vector3d centre = neutral_pose(geometry).p_w_m;
@@ -118,9 +123,7 @@ Pose clamp_to_box(const Geometry& geometry, const Pose& request) {
   p.roll_rad = request.roll_rad;
   p.pitch_rad = request.pitch_rad;
   p.yaw_rad = request.yaw_rad;
-  const double largest =
-      std::max({std::abs(p.roll_rad), std::abs(p.pitch_rad), std::abs(p.yaw_rad)});
-  if (largest > max_turns_rad) {
+  if (beyond_two_turns(request)) {
     // No attitude anyone meant: cut at the ends of the ranges, and flagged.
     p.roll_rad = std::clamp(p.roll_rad, -pi, pi);
     p.pitch_rad = std::clamp(p.pitch_rad, -0.5 * pi, 0.5 * pi);
@@ -200,9 +203,7 @@ PullBack pull_back_from(const Geometry& geometry, const Pose& start, const Pose&
   }
   const Pose target = clamp_to_box(geometry, request);
   // The same rotation under other angles is not a limit: a moved centre, or angles cut, is.
-  const bool clamped = target.p_w_m != request.p_w_m ||
-                       std::max({std::abs(request.roll_rad), std::abs(request.pitch_rad),
-                                 std::abs(request.yaw_rad)}) > max_turns_rad;
+  const bool clamped = target.p_w_m != request.p_w_m || beyond_two_turns(request);
   // The common case: the request is feasible, and the IK that showed it is the answer's.
   PullBack as_asked{target, {}, false};
   if (!clamped && is_feasible(geometry, target, as_asked.ik)) return as_asked;
