@@ -5,6 +5,7 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include "comms/dds/endpoint.hpp"
 #include "comms/dds/input_reader.hpp"
@@ -31,39 +32,53 @@ bool same_bytes(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 
-}  // namespace
+// A reader of every topic, keeping the first valid sample of each.
+struct AllTopics {
+  explicit AllTopics(const dds::Participant& participant)
+      : aircraft(participant),
+        cue(participant),
+        platform(participant),
+        status(participant),
+        control(participant),
+        motion(participant) {}
 
-TEST_CASE("every topic published by another process arrives intact on loopback") {
-  const dds::DdsConfig config = t::loopback_test_config("every-topic");
-  const dds::Participant participant(config);
-  const dds::Reader<AeroWorks_AircraftState> aircraft(participant);
-  const dds::Reader<AeroWorks_MotionCue> cue(participant);
-  const dds::Reader<AeroWorks_PlatformState> platform(participant);
-  const dds::Reader<AeroWorks_SimStatus> status(participant);
-  const dds::Reader<AeroWorks_ControlInput> control(participant);
-  const dds::Reader<AeroWorks_MotionInput> motion(participant);
+  // Takes what has arrived; true once every topic has given a sample.
+  bool poll() {
+    if (!a) a = first_valid(aircraft);
+    if (!m) m = first_valid(cue);
+    if (!p) p = first_valid(platform);
+    if (!s) s = first_valid(status);
+    if (!c) c = first_valid(control);
+    if (!mi) mi = first_valid(motion);
+    return a && m && p && s && c && mi;
+  }
 
-  t::ChildProcess peer(t::peer_command(config, {"--topics", "all", "--rate-hz", "50"}));
-  REQUIRE(peer.wait_for_line("ready", 5s));
-
+  const dds::Reader<AeroWorks_AircraftState> aircraft;
+  const dds::Reader<AeroWorks_MotionCue> cue;
+  const dds::Reader<AeroWorks_PlatformState> platform;
+  const dds::Reader<AeroWorks_SimStatus> status;
+  const dds::Reader<AeroWorks_ControlInput> control;
+  const dds::Reader<AeroWorks_MotionInput> motion;
   std::optional<AeroWorks_AircraftState> a;
   std::optional<AeroWorks_MotionCue> m;
   std::optional<AeroWorks_PlatformState> p;
   std::optional<AeroWorks_SimStatus> s;
   std::optional<AeroWorks_ControlInput> c;
   std::optional<AeroWorks_MotionInput> mi;
-  const auto took = t::time_until(
-      [&] {
-        if (!a) a = first_valid(aircraft);
-        if (!m) m = first_valid(cue);
-        if (!p) p = first_valid(platform);
-        if (!s) s = first_valid(status);
-        if (!c) c = first_valid(control);
-        if (!mi) mi = first_valid(motion);
-        return a && m && p && s && c && mi;
-      },
-      5s);
-  REQUIRE(took < 5s);
+};
+
+}  // namespace
+
+TEST_CASE("every topic published by another process arrives intact on loopback") {
+  const dds::DdsConfig config = t::loopback_test_config("every-topic");
+  const dds::Participant participant(config);
+  AllTopics in(participant);
+
+  t::ChildProcess peer(t::peer_command(config, {"--topics", "all", "--rate-hz", "50"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+
+  REQUIRE(t::time_until([&] { return in.poll(); }, 5s) < 5s);
+  const auto& [a, m, p, s, c, mi] = std::tie(in.a, in.m, in.p, in.s, in.c, in.mi);
 
   CHECK(same_bytes(*a, t::aircraft_state(a->time_s)));
   CHECK(same_bytes(*m, t::motion_cue(m->time_s)));
@@ -122,19 +137,7 @@ TEST_CASE("every topic sent to another process comes back unchanged") {
   const dds::Writer<AeroWorks_ControlInput> control_out(out);
   const dds::Writer<AeroWorks_MotionInput> motion_out(out);
   const dds::Participant back(echo_config);
-  const dds::Reader<AeroWorks_AircraftState> aircraft(back);
-  const dds::Reader<AeroWorks_MotionCue> cue(back);
-  const dds::Reader<AeroWorks_PlatformState> platform(back);
-  const dds::Reader<AeroWorks_SimStatus> status(back);
-  const dds::Reader<AeroWorks_ControlInput> control(back);
-  const dds::Reader<AeroWorks_MotionInput> motion(back);
-
-  std::optional<AeroWorks_AircraftState> a;
-  std::optional<AeroWorks_MotionCue> m;
-  std::optional<AeroWorks_PlatformState> p;
-  std::optional<AeroWorks_SimStatus> s;
-  std::optional<AeroWorks_ControlInput> c;
-  std::optional<AeroWorks_MotionInput> mi;
+  AllTopics in(back);
   // Until discovery completes, best-effort samples have nobody to go to: keep sending.
   double k = 0;
   const std::int64_t stamp = dds_time();
@@ -148,16 +151,11 @@ TEST_CASE("every topic sent to another process comes back unchanged") {
         motion_out.write(t::motion_input(stamp + static_cast<std::int64_t>(k)));
         k += 1;
         std::this_thread::sleep_for(10ms);
-        if (!a) a = first_valid(aircraft);
-        if (!m) m = first_valid(cue);
-        if (!p) p = first_valid(platform);
-        if (!s) s = first_valid(status);
-        if (!c) c = first_valid(control);
-        if (!mi) mi = first_valid(motion);
-        return a && m && p && s && c && mi;
+        return in.poll();
       },
       5s);
   REQUIRE(took < 5s);
+  const auto& [a, m, p, s, c, mi] = std::tie(in.a, in.m, in.p, in.s, in.c, in.mi);
   CHECK(same_bytes(*a, t::aircraft_state(a->time_s)));
   CHECK(same_bytes(*m, t::motion_cue(m->time_s)));
   const AeroWorks_PlatformState pe = t::platform_state(p->time_s);
