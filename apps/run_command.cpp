@@ -5,6 +5,7 @@
 // (DDS ControlInput > joystick > script) or its cue from a DDS MotionInput, writes log.csv,
 // plots and summary.json in --out, parks the platform at the end or on SIGINT/SIGTERM.
 #include <fmt/core.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <unistd.h>
 
@@ -156,7 +157,16 @@ comms::MaestroLinkConfig maestro_config(const platform::Geometry& g) {
     }
   }
   comms::MaestroLinkConfig config;
-  config.first_channel = static_cast<std::uint8_t>(g.servos.channels[0].channel);
+  // Each servo on the channel the platform file gives it, on the smallest Mini Maestro
+  // that has that channel (the geometry loader allows 0..23).
+  int highest_channel = 0;
+  for (const platform::ServoChannel& c : g.servos.channels) {
+    config.channels.push_back(static_cast<std::uint8_t>(c.channel));
+    highest_channel = std::max(highest_channel, c.channel);
+  }
+  config.model = highest_channel < 12   ? comms::MaestroModel::mini_maestro_12
+                 : highest_channel < 18 ? comms::MaestroModel::mini_maestro_18
+                                        : comms::MaestroModel::mini_maestro_24;
   config.min_target =
       comms::maestro::Target::quarter_us(static_cast<std::uint16_t>(std::floor(4.0 * lo)));
   config.max_target =
@@ -224,6 +234,11 @@ class Console {
 };
 
 int run(const RunOptions& o) {
+  if (!o.serial.empty() && o.fast) {
+    throw CLI::ValidationError("--serial",
+                               "real servos move in real time: --fast would send "
+                               "them the whole run in a moment");
+  }
   Scenario scenario = load_scenario(o.scenario);
   if (!o.aircraft.empty()) scenario.aircraft = o.aircraft;
   if (!o.washout.empty()) scenario.washout = o.washout;
@@ -340,6 +355,7 @@ int run(const RunOptions& o) {
   double max_speed = 0.0;
   std::array<double, 6> lo{}, hi{};
   std::uint64_t frames = 0, serial_sent = 0, serial_dropped = 0;
+  std::uint16_t maestro_errors_said = 0;
   const double wall_start = monotonic_s();
   const double cpu_start = process_cpu_s();
   double next_status = 0.0;
@@ -476,6 +492,13 @@ int run(const RunOptions& o) {
                 : fmt::format("serial {}: {}; retrying", o.serial,
                               port->last_error().empty() ? "not connected" : port->last_error());
         record(serial_events, f.t_s, text);
+      }
+      // An error bit the Maestro reports (Get Errors) for the first time: said once.
+      if (const std::uint16_t fresh = maestro->errors_seen().bits & ~maestro_errors_said) {
+        maestro_errors_said |= fresh;
+        record(serial_events, f.t_s,
+               fmt::format("serial {}: the Maestro reports {}", o.serial,
+                           fmt::join(comms::maestro::ErrorFlags{fresh}.names(), ", ")));
       }
       targets.clear();
       for (const std::uint16_t q : f.maestro_targets) {
@@ -614,6 +637,9 @@ int run(const RunOptions& o) {
                    {"disconnects", port->counters().disconnects},
                    // Whether the servos heard the last frame (the park) at all.
                    {"connected_at_end", port->state() == comms::LinkState::connected},
+                   // Get Errors: how many replies had a bit set, and every bit seen.
+                   {"error_reports", maestro->counters().error_reports},
+                   {"errors_seen", maestro->errors_seen().names()},
                    {"events", serial_events}};
   }
   nlohmann::json& inputs = s["inputs"];

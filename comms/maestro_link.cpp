@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace aw::comms {
 namespace {
@@ -21,7 +23,19 @@ struct Batch {
 
 // Two commands of at most 6 bytes (Pololu framing) per channel.
 using StartupBatch = Batch<2 * 6 * maestro::max_channels>;
-using SetTargetBatch = Batch<6 * maestro::max_channels>;
+// A command per channel at most: Set Target, 6 bytes (Pololu framing), or Set Multiple
+// Targets of one channel, 7.
+using SetTargetBatch = Batch<7 * maestro::max_channels>;
+
+// The channels a config drives, servo by servo.
+std::vector<std::uint8_t> servo_channels(const MaestroLinkConfig& c) {
+  if (!c.channels.empty()) return c.channels;
+  std::vector<std::uint8_t> channels(c.servo_count);
+  for (std::size_t i = 0; i < c.servo_count; ++i) {
+    channels[i] = static_cast<std::uint8_t>(c.first_channel + i);
+  }
+  return channels;
+}
 
 }  // namespace
 
@@ -40,7 +54,26 @@ bool has_set_multiple_targets(MaestroModel model) {
 }
 
 void validate(const MaestroLinkConfig& c) {
-  if (c.servo_count == 0 || c.first_channel + c.servo_count > channel_count(c.model)) {
+  if (!c.channels.empty()) {
+    if (c.channels.size() > maestro::max_channels) {
+      throw std::invalid_argument("maestro channels: " + std::to_string(c.channels.size()) +
+                                  " servos, more than any Maestro has channels");
+    }
+    for (std::size_t i = 0; i < c.channels.size(); ++i) {
+      if (c.channels[i] >= channel_count(c.model)) {
+        throw std::invalid_argument("maestro channel " + std::to_string(c.channels[i]) +
+                                    " (servo " + std::to_string(i + 1) + ") is not on the " +
+                                    std::to_string(channel_count(c.model)) + "-channel model");
+      }
+      for (std::size_t k = 0; k < i; ++k) {
+        if (c.channels[k] == c.channels[i]) {
+          throw std::invalid_argument("maestro channel " + std::to_string(c.channels[i]) +
+                                      " is given to servos " + std::to_string(k + 1) + " and " +
+                                      std::to_string(i + 1));
+        }
+      }
+    }
+  } else if (c.servo_count == 0 || c.first_channel + c.servo_count > channel_count(c.model)) {
     throw std::invalid_argument("maestro channels " + std::to_string(c.first_channel) + " + " +
                                 std::to_string(c.servo_count) + " servos do not fit the " +
                                 std::to_string(channel_count(c.model)) + "-channel model");
@@ -116,8 +149,11 @@ MaestroLinkConfig read_maestro_link_config(const YamlMap& section) {
 }
 
 MaestroLink::MaestroLink(SerialPort& port, MaestroLinkConfig config)
-    : port_(port), config_(config) {
+    : port_(port), config_(std::move(config)) {
   validate(config_);
+  config_.channels = servo_channels(config_);
+  config_.first_channel = config_.channels.front();
+  config_.servo_count = config_.channels.size();
 }
 
 WriteResult MaestroLink::write(std::span<const std::uint8_t> bytes, SteadyClock::time_point now) {
@@ -133,8 +169,7 @@ void MaestroLink::send_startup_if_new_connection() {
   waiting_for_ = Query::none;
   reply_bytes_ = 0;
   StartupBatch batch;
-  for (std::size_t i = 0; i < config_.servo_count; ++i) {
-    const auto ch = static_cast<std::uint8_t>(config_.first_channel + i);
+  for (const std::uint8_t ch : config_.channels) {
     batch.add(maestro::set_speed(ch, config_.speed, config_.addressing));
     batch.add(maestro::set_acceleration(ch, config_.acceleration, config_.addressing));
   }
@@ -147,7 +182,8 @@ void MaestroLink::send_startup_if_new_connection() {
 
 WriteResult MaestroLink::send_targets(std::span<const maestro::Target> targets,
                                       SteadyClock::time_point now) {
-  bool ok = targets.size() == config_.servo_count;
+  const std::vector<std::uint8_t>& channels = config_.channels;
+  bool ok = targets.size() == channels.size();
   for (const maestro::Target t : targets) {
     ok = ok && t.value() >= config_.min_target.value() && t.value() <= config_.max_target.value();
   }
@@ -155,23 +191,27 @@ WriteResult MaestroLink::send_targets(std::span<const maestro::Target> targets,
     ++counters_.frames_rejected;
     return WriteResult::dropped;
   }
-  if (has_set_multiple_targets(config_.model)) {
-    const maestro::Frame frame =
-        maestro::set_multiple_targets(config_.first_channel, targets, config_.addressing);
-    return write(frame.view(), now);
-  }
   SetTargetBatch batch;
+  if (has_set_multiple_targets(config_.model)) {
+    // One Set Multiple Targets per run of servos on consecutive channels.
+    for (std::size_t first = 0; first < targets.size();) {
+      std::size_t n = 1;
+      while (first + n < targets.size() && channels[first + n] == channels[first] + n) ++n;
+      batch.add(maestro::set_multiple_targets(channels[first], targets.subspan(first, n),
+                                              config_.addressing));
+      first += n;
+    }
+    return write(batch.view(), now);
+  }
   for (std::size_t i = 0; i < targets.size(); ++i) {
-    const auto ch = static_cast<std::uint8_t>(config_.first_channel + i);
-    batch.add(maestro::set_target(ch, targets[i], config_.addressing));
+    batch.add(maestro::set_target(channels[i], targets[i], config_.addressing));
   }
   return write(batch.view(), now);
 }
 
 WriteResult MaestroLink::release_servos(SteadyClock::time_point now) {
   SetTargetBatch batch;
-  for (std::size_t i = 0; i < config_.servo_count; ++i) {
-    const auto ch = static_cast<std::uint8_t>(config_.first_channel + i);
+  for (const std::uint8_t ch : config_.channels) {
     batch.add(maestro::set_target(ch, maestro::Target::stop_pulses(), config_.addressing));
   }
   return write(batch.view(), now);

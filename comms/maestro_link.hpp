@@ -4,8 +4,9 @@
 //  - after every (re)connect, Set Speed and Set Acceleration for each servo channel go
 //    out before any target (Maestro guide 5.e), so a reconnected controller moves with
 //    the same limits as before;
-//  - each frame's targets go as one Set Multiple Targets command, or, on a Micro Maestro
-//    6 (which has no 0x9F), as consecutive Set Target commands in a single write;
+//  - each frame's targets go as one Set Multiple Targets command per run of servos on
+//    consecutive channels (one for servos wired in order), or, on a Micro Maestro 6
+//    (which has no 0x9F), as Set Target commands, all in a single write;
 //  - a target outside [min_target, max_target] rejects the whole frame (counted); target
 //    0, "stop pulses", goes out only through release_servos();
 //  - when the port can be read, Get Errors is sent at a low rate and its two-byte reply
@@ -17,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "common/yaml_reader.hpp"
 #include "comms/maestro.hpp"
@@ -32,6 +34,9 @@ struct MaestroLinkConfig {
   MaestroModel model = MaestroModel::mini_maestro_12;  // the thesis's controller (8.2.1)
   std::uint8_t first_channel = 0;                      // servos s0..s5 on channels 0..5 (8.6)
   std::size_t servo_count = 6;
+  // Servo i's channel, where the servos are wired otherwise: given, it replaces
+  // first_channel and servo_count. Channels must be distinct.
+  std::vector<std::uint8_t> channels;
   maestro::Addressing addressing = maestro::Addressing::compact();
   std::uint16_t speed = 0;         // Set Speed at start-up: 0.25 us / 10 ms, 0 = unlimited
   std::uint16_t acceleration = 0;  // Set Acceleration at start-up: 0..255, 0 = unlimited
@@ -43,7 +48,8 @@ struct MaestroLinkConfig {
   std::chrono::milliseconds reply_timeout{50};
 };
 
-// Throws std::invalid_argument naming the field when the channels do not fit the model,
+// Throws std::invalid_argument naming the field when the channels do not fit the model or
+// repeat,
 // speed or acceleration are out of range, min_target > max_target or a period is not
 // positive.
 void validate(const MaestroLinkConfig& config);
@@ -109,7 +115,7 @@ class MaestroLink {
   void collect_replies(SteadyClock::time_point now);
 
   SerialPort& port_;
-  MaestroLinkConfig config_;
+  MaestroLinkConfig config_;  // with channels filled in, servo i on channels[i]
   MaestroCounters counters_;
   std::uint64_t startup_for_connect_ = 0;  // the port's connects count it was sent for
   maestro::ErrorFlags last_errors_;

@@ -455,10 +455,25 @@ TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or 
   if (has_capability(23)) CHECK(policy == 1);
 }
 
+TEST_CASE("--serial with --fast is refused before the first frame") {
+  const auto dir = out_dir("serial-fast");
+  const auto err = dir / "err.txt";
+  PtyPeer peer;
+  const int rc =
+      run_aeroworks((source / "data/scenarios/cruise.yaml").string() + " --fast --serial " +
+                    peer.device() + " --out " + dir.string() + " 2>" + err.string());
+  CHECK(peer.stop().empty());  // not one byte to the servos
+  CHECK(rc != 0);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  CHECK_MESSAGE(text.find("--serial: real servos move in real time") != std::string::npos, text);
+  CHECK_FALSE(std::filesystem::exists(dir / "log.csv"));
+}
+
 TEST_CASE("a serial port that cannot be opened is named with the reason, and the run goes on") {
   const auto dir = out_dir("no-serial");
   REQUIRE(run_aeroworks((source / "data/scenarios/cruise.yaml").string() +
-                        " --duration 1 --fast --serial /dev/aeroworks-no-such-port --out " +
+                        " --duration 0.1 --serial /dev/aeroworks-no-such-port --out " +
                         dir.string()) == 0);
   const auto serial = summary(dir)["serial"];
   REQUIRE(serial["events"].size() >= 1);

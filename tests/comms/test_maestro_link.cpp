@@ -15,6 +15,7 @@ using aw::comms::MaestroLinkConfig;
 using aw::comms::MaestroModel;
 using aw::comms::SerialPort;
 using aw::comms::SteadyClock;
+using aw::comms::validate;
 using aw::comms::WriteResult;
 using aw::comms::maestro::Target;
 using aw::test::DecodedCommand;
@@ -137,6 +138,66 @@ TEST_CASE("a Micro Maestro gets six Set Target commands, never Set Multiple Targ
 
   config.first_channel = 1;  // channels 1..6 do not exist on a 6-channel Maestro
   CHECK_THROWS_AS(MaestroLink(port, config), std::invalid_argument);
+}
+
+TEST_CASE("servos wired to any channels: each target reaches its own servo's channel") {
+  // What every channel is last told, replaying the commands as the Maestro would.
+  const auto channel_targets = [](const std::vector<DecodedCommand>& cmds) {
+    std::array<int, 24> on{};
+    for (const DecodedCommand& c : cmds) {
+      if (c.name == "set_target" || c.name == "set_multiple_targets") {
+        for (std::size_t k = 0; k < c.values.size(); ++k) {
+          on[static_cast<std::size_t>(c.channel) + k] = c.values[k];
+        }
+      }
+    }
+    return on;
+  };
+  const std::array<Target, 6> targets{Target::quarter_us(4000), Target::quarter_us(5000),
+                                      Target::quarter_us(6000), Target::quarter_us(7000),
+                                      Target::quarter_us(8000), Target::quarter_us(4500)};
+  // In order with gaps, reversed, and a swap: servo i on channels[i].
+  const std::vector<std::vector<std::uint8_t>> wirings = {
+      {0, 1, 2, 7, 9, 10}, {11, 10, 9, 8, 7, 6}, {5, 1, 2, 3, 4, 0}};
+  const std::vector<std::size_t> runs = {3, 6, 3};  // runs of consecutive channels
+  for (std::size_t w = 0; w < wirings.size(); ++w) {
+    CAPTURE(w);
+    PtyPeer peer;
+    SerialPort port(port_config(peer.slave_path()));
+    MaestroLinkConfig config = quiet_config();
+    config.channels = wirings[w];
+    MaestroLink link(port, config);
+    REQUIRE(link.send_targets(targets) == WriteResult::sent);
+    const auto cmds = received_commands(peer, 12 + runs[w]);
+    REQUIRE(cmds.size() == 12 + runs[w]);
+    for (std::size_t i = 0; i < 6; ++i) {
+      CHECK(cmds[2 * i].name == "set_speed");
+      CHECK(cmds[2 * i].channel == wirings[w][i]);
+    }
+    const std::array<int, 24> on = channel_targets(cmds);
+    int commanded = 0;
+    for (std::size_t ch = 0; ch < on.size(); ++ch) commanded += on[ch] != 0 ? 1 : 0;
+    CHECK(commanded == 6);  // no channel but the servos' is ever told anything
+    for (std::size_t i = 0; i < 6; ++i) CHECK(on[wirings[w][i]] == targets[i].value());
+
+    // Releasing stops the pulses on the servos' channels, and only there.
+    REQUIRE(link.release_servos() == WriteResult::sent);
+    const auto released = received_commands(peer, 6);
+    REQUIRE(released.size() == 6);
+    for (std::size_t i = 0; i < 6; ++i) {
+      CHECK(released[i].channel == wirings[w][i]);
+      CHECK(released[i].values == std::vector<int>{0});
+    }
+  }
+
+  MaestroLinkConfig config = quiet_config();
+  config.channels = {0, 1, 2, 3, 4, 12};  // a 12-channel Maestro has channels 0..11
+  CHECK_THROWS_WITH_AS(validate(config),
+                       "maestro channel 12 (servo 6) is not on the 12-channel model",
+                       std::invalid_argument);
+  config.channels = {0, 1, 2, 3, 4, 1};
+  CHECK_THROWS_WITH_AS(validate(config), "maestro channel 1 is given to servos 2 and 6",
+                       std::invalid_argument);
 }
 
 TEST_CASE("Pololu-protocol addressing reaches the device number configured") {
