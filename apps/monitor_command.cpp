@@ -196,7 +196,19 @@ void register_monitor_command(CLI::App& app, int& exit_code) {
                   "record every sample of every topic to this CSV file "
                   "(columns receive_time_s,source_unix_time_s,topic,field,value)");
   cmd->add_option("--count", options->count, "stop after this many lines")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            long n = 0;
+            std::size_t used = 0;
+            try {
+              n = std::stol(text, &used);
+            } catch (const std::exception&) {
+              used = 0;
+            }
+            return used == text.size() && n >= 1 ? std::string()
+                                                 : "must be a whole number of lines, 1 or more";
+          },
+          "LINES>=1"));
   cmd->add_option("--duration", options->duration_text,
                   "stop after this long (seconds, or with a suffix: 500ms, 2min)");
   cmd->add_option("--rate", options->line_rate_hz, "lines per second")
@@ -208,9 +220,13 @@ void register_monitor_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->callback([options, &exit_code] {
     if (!options->duration_text.empty()) {
-      options->duration_s =
-          aw::units::parse_quantity(options->duration_text, aw::units::Dimension::time);
-      if (!(options->duration_s > 0)) throw std::invalid_argument("--duration must be positive");
+      try {
+        options->duration_s =
+            aw::units::parse_quantity(options->duration_text, aw::units::Dimension::time);
+      } catch (const std::exception& e) {
+        throw CLI::ValidationError("--duration", e.what());
+      }
+      if (!(options->duration_s > 0)) throw CLI::ValidationError("--duration", "must be positive");
     }
     exit_code = run_monitor(*options);
   });

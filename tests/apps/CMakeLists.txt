@@ -64,6 +64,24 @@ foreach(case IN ITEMS
     PASS_REGULAR_EXPRESSION "${expected}" LABELS apps)
 endforeach()
 
+# The monitor's options, refused before it joins any DDS domain.
+foreach(case
+    "a count of zero|--count 0|^--count: must be a whole number of lines, 1 or more"
+    "a fractional count|--count 2.5|^--count: must be a whole number of lines, 1 or more"
+    "a negative duration|--duration -1|^--duration: must be positive"
+    "a duration in an unknown unit|--duration 3parsecs|^--duration: '3parsecs': unknown unit 'parsecs'")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 what)
+  list(GET fields 1 args)
+  list(GET fields 2 expected)
+  separate_arguments(args)
+  add_test(NAME "apps: monitor refuses ${what}"
+    COMMAND sh -c "\"$0\" monitor \"$@\" 2>&1; echo exit=$?" $<TARGET_FILE:aeroworks> ${args}
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("apps: monitor refuses ${what}" PROPERTIES
+    PASS_REGULAR_EXPRESSION "${expected}.*exit=105" LABELS apps)
+endforeach()
+
 add_test(NAME "apps: trim refuses flaps on an aircraft without flaps"
   COMMAND aeroworks trim --aircraft data/aircraft/f16.yaml --airspeed 150 --flaps 10
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
