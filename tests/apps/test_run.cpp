@@ -72,18 +72,26 @@ int exit_status(pid_t pid) {
 }
 
 // The far end of a pseudo-terminal, standing in for a Maestro: what the run writes to it.
+// Given error bits, it answers every Get Errors (0xA1, never a data byte) with them.
 class PtyPeer {
  public:
-  PtyPeer() {
+  explicit PtyPeer(std::uint16_t error_bits = 0) {
     REQUIRE(openpty(&master_, &slave_, name_, nullptr, nullptr) == 0);
     // The slave stays open in this process too, so the device exists until the run opens it.
-    reader_ = std::thread([this] {
+    reader_ = std::thread([this, error_bits] {
       std::uint8_t buf[4096];
       while (!done_) {
         pollfd p{master_, POLLIN, 0};
         if (poll(&p, 1, 50) > 0 && (p.revents & POLLIN)) {
           const ssize_t n = read(master_, buf, sizeof buf);
           if (n > 0) bytes_.insert(bytes_.end(), buf, buf + n);
+          for (ssize_t k = 0; error_bits != 0 && k < n; ++k) {
+            const std::uint8_t reply[2] = {static_cast<std::uint8_t>(error_bits & 0xFF),
+                                           static_cast<std::uint8_t>(error_bits >> 8)};
+            if (buf[k] != 0xA1) continue;
+            const ssize_t written = write(master_, reply, 2);  // a lost reply: a test fails
+            (void)written;
+          }
         }
       }
     });
@@ -453,6 +461,25 @@ TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or 
   if (policy == 1 && after != -1) CHECK(after == 0);  // SCHED_OTHER before it exits
   // With CAP_SYS_NICE (root, usually) SCHED_FIFO must take effect.
   if (has_capability(23)) CHECK(policy == 1);
+}
+
+TEST_CASE("error bits the Maestro reports are said once each and listed in the summary") {
+  PtyPeer peer(0x0010 | 0x0002);  // serial_protocol and serial_overrun, at every Get Errors
+  const auto dir = out_dir("serial-errors");
+  const auto err = dir / "err.txt";
+  REQUIRE(run_aeroworks((source / "data/scenarios/cruise.yaml").string() +
+                        " --duration 1 --serial " + peer.device() + " --out " + dir.string() +
+                        " 2>" + err.string()) == 0);
+  peer.stop();
+  const auto serial = summary(dir)["serial"];
+  // Get Errors goes out every 0.5 s over the 1 s and the park, each answered.
+  CHECK(serial["error_reports"].get<int>() >= 3);
+  CHECK(serial["errors_seen"] == nlohmann::json({"serial_overrun", "serial_protocol"}));
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string said = "serial " + peer.device() + ": the Maestro reports ";
+  CHECK_MESSAGE(text.find(said + "serial_overrun, serial_protocol") != std::string::npos, text);
+  CHECK(text.find(said) == text.rfind(said));  // once, not at every reply
 }
 
 TEST_CASE("--serial with --fast is refused before the first frame") {
