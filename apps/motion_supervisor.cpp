@@ -83,6 +83,23 @@ void MotionSupervisor::input_restored() {
   }
 }
 
+void MotionSupervisor::restart_from(const platform::Pose& at) {
+  last_ = at;
+  switch (state_) {
+    case MotionState::parked:         // the park pose, whatever came before
+    case MotionState::paused: break;  // held where the platform is
+    case MotionState::running:
+    case MotionState::engaging:
+      begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
+      blend_into_cue_ = true;
+      break;
+    case MotionState::washing_out:
+      begin_transition(MotionState::washing_out, platform::Pose{}, timing_.washout_s);
+      break;
+    case MotionState::parking: begin_transition(MotionState::parking, park_pose_, timing_.park_s);
+  }
+}
+
 platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
   switch (state_) {
     case MotionState::parked: last_ = park_pose_; break;

@@ -39,6 +39,10 @@ class MotionSupervisor {
   void resume();          // continue from the held pose without a jump
   void input_lost();      // the cue source is gone: wash out to neutral
   void input_restored();  // back to following the cue
+  // The platform is known to be at `at`, not where the last frames asked (its actuators
+  // missed them): what was under way starts again from there. Following the cue becomes a
+  // blend into it, a transition starts over; a pause holds there.
+  void restart_from(const platform::Pose& at);
 
   // One frame: the pose to command, given the cue the washout computed this frame.
   platform::Pose step(const platform::Pose& cue, double dt_s);

@@ -356,6 +356,15 @@ int run(const RunOptions& o) {
   std::array<double, 6> lo{}, hi{};
   std::uint64_t frames = 0, serial_sent = 0, serial_dropped = 0;
   std::uint16_t maestro_errors_said = 0;
+  // The last command the servos were sent, and how many times the port had connected.
+  struct SentCommand {
+    platform::Pose head_request;
+    platform::Pose pose;
+    platform::PerLeg positions;
+    std::array<std::uint16_t, 6> targets;
+  };
+  std::optional<SentCommand> sent;
+  std::uint64_t connects_seen = 0;
   const double wall_start = monotonic_s();
   const double cpu_start = process_cpu_s();
   double next_status = 0.0;
@@ -483,6 +492,12 @@ int run(const RunOptions& o) {
     report_dds_log(f.t_s, false);
     if (maestro) {
       maestro->service();
+      // Back after a loss: the servos hold the last targets that reached them. They get
+      // those again this frame, and the limiter goes on from there.
+      const std::uint64_t connects = port->counters().connects;
+      const bool reconnected = connects > connects_seen && connects_seen > 0 && sent.has_value();
+      connects_seen = connects;
+      if (reconnected) sim.actuators_rest_at(sent->head_request, sent->pose, sent->positions);
       // A serial link that fails, is lost or comes back: said on stderr with its reason.
       if (port->state() != serial_state) {
         serial_state = port->state();
@@ -501,14 +516,19 @@ int run(const RunOptions& o) {
                            fmt::join(comms::maestro::ErrorFlags{fresh}.names(), ", ")));
       }
       targets.clear();
-      for (const std::uint16_t q : f.maestro_targets) {
+      for (const std::uint16_t q : reconnected ? sent->targets : f.maestro_targets) {
         if (const auto target = comms::maestro::Target::try_pulse_us(q / 4.0))
           targets.push_back(*target);
       }
       const bool ok = targets.size() == f.maestro_targets.size();
       // A target that cannot be encoded is never sent: the frame is dropped and counted.
-      if (ok && maestro->send_targets(targets) == comms::WriteResult::sent) {
+      // Nor is a frame while the link is down: it reconnects in service() alone, above.
+      if (ok && port->state() == comms::LinkState::connected &&
+          maestro->send_targets(targets) == comms::WriteResult::sent) {
         ++serial_sent;
+        if (!reconnected)
+          sent =
+              SentCommand{f.head_request, f.command.pose, f.command.positions, f.maestro_targets};
       } else {
         ++serial_dropped;
       }

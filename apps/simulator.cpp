@@ -204,6 +204,15 @@ void Simulator::resume() {
   supervisor_.resume();
 }
 
+void Simulator::actuators_rest_at(const pf::Pose& head_request, const pf::Pose& pose,
+                                  const pf::PerLeg& positions) {
+  supervisor_.restart_from(head_request);
+  limiter_.pose = pose;
+  limiter_.positions = positions;
+  limiter_.targets = positions;
+  limiter_.velocities = {};
+}
+
 void Simulator::apply(const Event& e) {
   switch (e.kind) {
     case EventKind::pause: pause(); break;

@@ -87,6 +87,13 @@ class Simulator {
   void park() { supervisor_.park(); }
   void input_lost() { supervisor_.input_lost(); }
   void input_restored() { supervisor_.input_restored(); }
+  // The actuators are known to rest at an earlier frame's command (the servos held the
+  // last targets that reached them while their link was down): the head pose that frame
+  // asked for, and the command the limiter made of it. The limiter goes on from there at
+  // rest, and the supervisor blends from there back into the cue (or starts its park or
+  // washout over), so the platform returns smoothly instead of in one frame.
+  void actuators_rest_at(const platform::Pose& head_request, const platform::Pose& pose,
+                         const platform::PerLeg& positions);
 
   bool parked() const { return supervisor_.parked(); }
   double dt_s() const { return dt_; }

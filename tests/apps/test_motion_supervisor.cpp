@@ -112,3 +112,52 @@ TEST_CASE("a pause while engaging completes the rise, then holds until resumed")
   CHECK(m.state() == MotionState::running);
   CHECK(m.step(moved, 0.025).pitch_rad == doctest::Approx(0.2));
 }
+
+TEST_CASE("restart_from: each state goes on from where the platform really is, without a jump") {
+  const double dt = 0.025;
+  Pose cue;
+  cue.roll_rad = 0.1;
+  Pose held;  // where the actuators stopped, 0.05 rad short of the cue
+  held.roll_rad = 0.05;
+  const auto running = [&] {
+    MotionSupervisor m(lowered(), {0.1, 3.0, 2.0});
+    m.engage();
+    for (int i = 0; i < 10; ++i) m.step(cue, dt);
+    REQUIRE(m.state() == MotionState::running);
+    return m;
+  };
+
+  // Following the cue: a blend from the held pose back into it, over the engage time.
+  MotionSupervisor follow = running();
+  follow.restart_from(held);
+  CHECK(follow.state() == MotionState::engaging);
+  Pose last = held;
+  double max_step = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    const Pose p = follow.step(cue, dt);
+    max_step = std::max(max_step, distance(p, last));
+    last = p;
+  }
+  CHECK(follow.state() == MotionState::running);
+  CHECK(distance(last, cue) < 1e-12);
+  // The smooth-step's peak speed over 0.1 s from 0.05 rad, per frame.
+  CHECK(max_step <= 1.5 * 0.05 / 0.1 * dt * 1.01);
+
+  // Paused: held where the platform is, not where it was asked to be.
+  MotionSupervisor paused = running();
+  paused.pause();
+  paused.restart_from(held);
+  CHECK(paused.step(cue, dt).roll_rad == 0.05);
+  CHECK(paused.state() == MotionState::paused);
+
+  // Parking: the park starts over from the held pose and takes its full time.
+  MotionSupervisor parking = running();
+  parking.park();
+  for (int i = 0; i < 40; ++i) parking.step(cue, dt);  // 1 s of the 3 s park
+  parking.restart_from(held);
+  CHECK(distance(parking.step(cue, dt), held) < 0.05 * 0.01);
+  for (int i = 0; i < 109; ++i) parking.step(cue, dt);
+  CHECK(parking.state() == MotionState::parking);  // 3 s from the restart, not from the park
+  for (int i = 0; i < 20; ++i) parking.step(cue, dt);
+  CHECK(parking.parked());
+}

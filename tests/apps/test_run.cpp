@@ -30,6 +30,8 @@
 #include "apps/simulator.hpp"
 #include "common/units.hpp"
 #include "tests/apps/run_log_support.hpp"
+#include "tests/comms/maestro_decoder.hpp"
+#include "tests/comms/pty_peer.hpp"
 
 using aw::apps::CsvTable;
 using aw::apps::read_csv;
@@ -461,6 +463,62 @@ TEST_CASE("--realtime runs the loop under SCHED_FIFO with its memory locked, or 
   if (policy == 1 && after != -1) CHECK(after == 0);  // SCHED_OTHER before it exits
   // With CAP_SYS_NICE (root, usually) SCHED_FIFO must take effect.
   if (has_capability(23)) CHECK(policy == 1);
+}
+
+TEST_CASE("a serial link that comes back goes on from the pose the servos held, smoothly") {
+  // The cable is pulled while the roll is under way and plugged in again 2.5 s later: the
+  // servos held their last targets meanwhile, while the platform's cue rolled on.
+  aw::test::DeviceLink device;
+  auto first = std::make_unique<aw::test::PtyPeer>();
+  device.point_at(first->slave_path());
+  const auto dir = out_dir("serial-back");
+  const pid_t pid = spawn_run(source / "data/scenarios/roll.yaml", dir,
+                              {"--duration", "10", "--quiet", "--serial", device.path()});
+  std::vector<std::uint8_t> before, after;
+  const auto read_for = [](aw::test::PtyPeer& peer, std::vector<std::uint8_t>& bytes,
+                           std::chrono::milliseconds span, pid_t run) {
+    const auto end = std::chrono::steady_clock::now() + span;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < end &&
+           (run == 0 || waitpid(run, &status, WNOHANG) == 0)) {
+      const auto chunk = peer.read_all(std::chrono::milliseconds(20));
+      bytes.insert(bytes.end(), chunk.begin(), chunk.end());
+    }
+    return status;
+  };
+  read_for(*first, before, std::chrono::milliseconds(5600), 0);  // the roll starts at 5 s
+  first.reset();
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  aw::test::PtyPeer second;
+  device.point_at(second.slave_path());
+  const int status = read_for(second, after, std::chrono::seconds(20), pid);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+
+  const auto frames = [](const std::vector<std::uint8_t>& bytes) {
+    std::vector<std::vector<int>> out;
+    for (const auto& c : aw::test::decode_maestro(bytes).commands) {
+      if (c.name == "set_multiple_targets") out.push_back(c.values);
+    }
+    return out;
+  };
+  const auto largest_step = [](const std::vector<std::vector<int>>& f, std::size_t from,
+                               std::size_t to) {
+    int most = 0;
+    for (std::size_t k = from + 1; k < to; ++k) {
+      for (std::size_t i = 0; i < 6; ++i) most = std::max(most, std::abs(f[k][i] - f[k - 1][i]));
+    }
+    return most;
+  };
+  const auto a = frames(before), b = frames(after);
+  REQUIRE(a.size() > 40);
+  REQUIRE(b.size() > 80);
+  // The first frame after is the pose the servos held: no jump.
+  CHECK(b.front() == a.back());
+  // From there the platform blends back into its cue, no faster than it moved before.
+  const int moving = largest_step(a, a.size() - 40, a.size());
+  CHECK(moving > 5);  // it was rolling
+  CHECK(largest_step(b, 0, 80) <= moving);
 }
 
 TEST_CASE("error bits the Maestro reports are said once each and listed in the summary") {
