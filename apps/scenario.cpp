@@ -151,7 +151,10 @@ InitialCondition read_initial(const YamlMap& m) {
     m.fail("alt_m",
            fmt::format("{} m puts the CG below the ground, at {} m", ic.alt_m, ic.ground_m()));
   }
-  if (auto c = m.optional_map("controls")) ic.controls = read_controls(*c);
+  if (auto c = m.optional_map("controls")) {
+    ic.controls = read_controls(*c);
+    if (c->has("flaps_deg")) ic.flaps_line = c->line_of("flaps_deg");
+  }
   m.finish();
   return ic;
 }
@@ -173,6 +176,7 @@ ControlInput read_input(const YamlMap& m, double duration_s) {
   const bool additive = in.shape == InputShape::step || in.shape == InputShape::sine ||
                         in.shape == InputShape::doublet;
   in.value = control_value(m, shape, in.control, additive);
+  in.line = m.line_of(shape);
   switch (in.shape) {
     case InputShape::set: break;
     case InputShape::step: in.duration_s = m.get_or<double>("duration_s", 0.0); break;
@@ -260,15 +264,30 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
   s.duration_s = root.in_range("duration_s", 0.0, 86400.0);
   s.rate_hz = root.in_range("rate_hz", 20.0, 1000.0);
   s.initial = read_initial(root.map("initial"));
+  // Frames run at k / rate_hz while before duration_s, each applying what falls since the
+  // last; what is timed after the last frame would never take effect (time 0 is applied
+  // before the first).
+  const double frames = std::ceil((s.duration_s - 1e-9) * s.rate_hz);
+  const double last_frame_s = frames > 0.0 ? (frames - 1.0) / s.rate_hz : 0.0;
+  const auto reached = [&](const YamlMap& m, double t_s) {
+    if (t_s <= last_frame_s + 1e-9) return;
+    m.fail("t_s", "at " + format_number(t_s) + " s it comes after the last frame, at " +
+                      format_number(last_frame_s) + " s (duration_s " +
+                      format_number(s.duration_s) + " at " + format_number(s.rate_hz) +
+                      " Hz): it would never take effect");
+  };
   if (root.has("inputs")) {
     const YamlList l = root.list("inputs");
-    for (std::size_t i = 0; i < l.size(); ++i)
+    for (std::size_t i = 0; i < l.size(); ++i) {
       s.inputs.push_back(read_input(l.map(i), s.duration_s));
+      reached(l.map(i), s.inputs.back().t_s);
+    }
   }
   if (root.has("events")) {
     const YamlList l = root.list("events");
     for (std::size_t i = 0; i < l.size(); ++i) {
       s.events.push_back(read_event(l.map(i), s.duration_s));
+      reached(l.map(i), s.events.back().t_s);
       // Releasing the brakes is a control input as well: both brakes go to zero then.
       if (s.events.back().kind == EventKind::release_brakes) {
         s.inputs.push_back({s.events.back().t_s, Control::brakes, InputShape::set, 0.0, 0.0, 0.0});

@@ -42,6 +42,7 @@ struct ControlInput {
   double value = 0.0;         // set: the value; ramp: the final value; others: amplitude
   double duration_s = 0.0;    // ramp, doublet, sine; step: 0 = held to the end
   double frequency_hz = 0.0;  // sine
+  int line = 0;               // of its value in the scenario file, for messages
 };
 
 enum class EventKind { release_brakes, pause, resume, turbulence, wind, park };
@@ -85,6 +86,7 @@ struct InitialCondition {
   // else 0.
   std::optional<double> ground_elevation_m;
   aircraft::ControlInputs controls;  // controls at t = 0, before any input
+  int flaps_line = 0;                // of controls.flaps_deg, where given
 
   // ground_elevation_m or its default.
   double ground_m() const {

@@ -87,10 +87,42 @@ void check_gear_at_start(const Scenario& sc, const ac::Aircraft& aircraft,
 
 }  // namespace
 
+namespace {
+
+// Flap settings the scenario sets or ramps to must be ones the aircraft has: its log would
+// record a setting its airframe never took. (Steps, sines and doublets add to whatever the
+// flaps are at; the airframe holds their sum to its travel.)
+void check_scenario_flaps(const Scenario& scenario, const ac::Aircraft& aircraft) {
+  const auto range = ac::flap_range_rad(aircraft.forces.get());
+  const double lo = units::to_deg(range[0]), hi = units::to_deg(range[1]);
+  const auto check = [&](double flaps_deg, int line, const std::string& path) {
+    if (flaps_deg >= lo - 1e-9 && flaps_deg <= hi + 1e-9) return;
+    detail::throw_at(scenario.file, line, path,
+                     format_number(flaps_deg) + " deg is outside the flap range of " +
+                         aircraft.params.name + ", [" + format_number(lo) + ", " +
+                         format_number(hi) + "] deg" + (lo == hi ? " (it has no flaps)" : ""));
+  };
+  if (scenario.initial.flaps_line > 0) {
+    check(scenario.initial.controls.flaps_deg, scenario.initial.flaps_line,
+          "initial.controls.flaps_deg");
+  }
+  // The file's inputs come first (releasing the brakes adds brake inputs after them).
+  for (std::size_t i = 0; i < scenario.inputs.size(); ++i) {
+    const ControlInput& in = scenario.inputs[i];
+    if (in.control != Control::flaps_deg) continue;
+    const std::string at = "inputs[" + std::to_string(i) + "].";
+    if (in.shape == InputShape::set) check(in.value, in.line, at + "set");
+    if (in.shape == InputShape::ramp) check(in.value, in.line, at + "ramp");
+  }
+}
+
+}  // namespace
+
 RunSetup load_run_setup(const Scenario& scenario) {
   RunSetup s;
   s.scenario = scenario;
   s.aircraft = on_scenario_runway(scenario, ac::load_aircraft(scenario.aircraft));
+  check_scenario_flaps(scenario, s.aircraft);
   s.washout = cueing::load_washout(scenario.washout, scenario.rate_hz);
   s.geometry = pf::load_geometry(scenario.platform);
   s.limits = pf::actuator_limits(s.geometry);

@@ -235,12 +235,8 @@ void prepare_out_dir(const std::filesystem::path& dir) {
 
 // The flap deflections the aircraft's data allow (an aircraft without flaps: only 0).
 void check_flaps(const aircraft::Aircraft& aircraft, double flaps_deg) {
-  double lo = 0.0, hi = 0.0;
-  if (const auto* a = dynamic_cast<const aircraft::Airframe*>(aircraft.forces.get())) {
-    const aircraft::SurfaceParams& flaps = a->params().controls[aircraft::Surface::flaps];
-    lo = units::to_deg(flaps.min_rad);
-    hi = units::to_deg(flaps.max_rad);
-  }
+  const auto range = aircraft::flap_range_rad(aircraft.forces.get());
+  const double lo = units::to_deg(range[0]), hi = units::to_deg(range[1]);
   if (!(flaps_deg >= lo - 1e-9 && flaps_deg <= hi + 1e-9)) {
     throw CLI::ValidationError(
         "--flaps",

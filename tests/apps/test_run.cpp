@@ -228,6 +228,32 @@ TEST_CASE("cruise: a trimmed aircraft with no input holds its altitude and the p
   }
 }
 
+TEST_CASE("flap settings beyond the aircraft's travel fail the run's set-up at their line") {
+  const auto dir = out_dir("flaps");
+  const auto error_of = [&](const std::string& name,
+                            const std::function<void(std::string&)>& edit) {
+    const auto file = scenario_copy("takeoff.yaml", dir / name, edit);
+    try {
+      (void)aw::apps::load_run_setup(aw::apps::load_scenario(file));
+    } catch (const aw::YamlError& e) {
+      return std::string(e.what()).substr(file.string().size());
+    }
+    return std::string("no error");
+  };
+  // The SportStar's split flaps travel 0 to 30 deg (data/aircraft/sportstar.yaml).
+  CHECK(error_of("initial.yaml",
+                 [](std::string& t) { replace_once(t, "flaps_deg: 15}", "flaps_deg: 40}"); }) ==
+        ":18: initial.controls.flaps_deg: 40 deg is outside the flap range of Evektor "
+        "SportStar (estimated), [0, 30] deg");
+  CHECK(error_of("ramp.yaml", [](std::string& t) {
+          replace_once(t, "inputs:\n",
+                       "inputs:\n  - {t_s: 1, control: flaps_deg, ramp: -5, duration_s: 1}\n");
+        }).find(": inputs[0].ramp: -5 deg is outside the flap range") != std::string::npos);
+  CHECK(error_of("full.yaml", [](std::string& t) {
+          replace_once(t, "inputs:\n", "inputs:\n  - {t_s: 1, control: flaps_deg, set: 30}\n");
+        }) == "no error");
+}
+
 TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
   const auto dir = out_dir("expect");
   const auto file = scenario_copy("cruise.yaml", dir / "expect.yaml", [](std::string& text) {

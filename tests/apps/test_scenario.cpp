@@ -120,6 +120,18 @@ TEST_CASE("bad scenarios fail before the first frame, naming file, line and key"
   CHECK(error_of("durations_s: 3\n") == "s.yaml:13: durations_s: unknown key");
 }
 
+TEST_CASE("an input or event timed after the last frame is refused: it would never happen") {
+  // 30 s at 40 Hz: frames at 0, 0.025, ... 29.975 s, each taking what fell since the last.
+  CHECK(error_of("events:\n  - {t_s: 30, event: pause}\n") ==
+        "s.yaml:14: events[0].t_s: at 30 s it comes after the last frame, at 29.975 s "
+        "(duration_s 30 at 40 Hz): it would never take effect");
+  CHECK(error_of("inputs:\n  - {t_s: 29.99, control: throttle, set: 1}\n") ==
+        "s.yaml:14: inputs[0].t_s: at 29.99 s it comes after the last frame, at 29.975 s "
+        "(duration_s 30 at 40 Hz): it would never take effect");
+  CHECK(error_of("events:\n  - {t_s: 29.975, event: pause}\n") == "no error");
+  CHECK(error_of("inputs:\n  - {t_s: 0, control: throttle, set: 1}\n") == "no error");
+}
+
 TEST_CASE("a scenario's runway replaces the aircraft's and must be a runway one can roll on") {
   const Scenario s = parse("runway: {roughness_amplitude_m: 0.02, roughness_wavelength_m: 4}\n");
   REQUIRE(s.runway);
