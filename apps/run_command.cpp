@@ -11,7 +11,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -311,6 +313,12 @@ int run(const RunOptions& o) {
   columns.emplace_back("input_source");  // InputSource (apps/input_sources.hpp)
   columns.emplace_back("input_health");  // LinkHealth: 0 live, 1 holding, 2 lost
   CsvLog log(out_dir / "log.csv", columns);
+  // summary.json is written after the park: a place it cannot be written is said now, and
+  // an older run's summary does not stand beside this run's log meanwhile.
+  const std::filesystem::path summary_path = out_dir / "summary.json";
+  if (!std::ofstream(summary_path)) {
+    throw std::runtime_error(summary_path.string() + ": cannot create: " + std::strerror(errno));
+  }
   std::vector<ExpectCheck> checks;
   for (const Expectation& x : sc.expect) {
     const auto& cols = run_log_columns();
@@ -694,12 +702,12 @@ int run(const RunOptions& o) {
   }
   s["expect_failures"] = failed;
   {
-    const std::filesystem::path path = out_dir / "summary.json";
-    std::ofstream f(path);
+    std::ofstream f(summary_path);
     f << s.dump(2) << "\n";
     f.close();
     if (!f) {
-      console.err("aeroworks run: {}: cannot write\n", path.string());
+      console.err("aeroworks run: {}: write failed: {}\n", summary_path.string(),
+                  std::strerror(errno));
       return 1;
     }
   }

@@ -407,6 +407,23 @@ TEST_CASE("a log that cannot be written parks the platform and fails the run nam
   CHECK(s["serial"]["frames_dropped"] == 0);
 }
 
+TEST_CASE("a summary.json that cannot be written is said before the first frame") {
+  const auto dir = out_dir("summary-blocked");
+  std::filesystem::create_directories(dir / "summary.json" / "in-the-way");
+  const auto err = dir / "err.txt";
+  CHECK(run_aeroworks((source / "data/scenarios/cruise.yaml").string() + " --duration 1 --out " +
+                      dir.string() + " 2>" + err.string()) == 1);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  CHECK_MESSAGE(text.find((dir / "summary.json").string() + ": cannot create: Is a directory") !=
+                    std::string::npos,
+                text);
+  // Not one frame flown: the log holds its header alone.
+  std::ifstream log(dir / "log.csv");
+  CHECK(std::count(std::istreambuf_iterator<char>(log), std::istreambuf_iterator<char>(), '\n') ==
+        1);
+}
+
 TEST_CASE("an output folder's name is a path, never a command") {
   // Quotes, a command separator and a substitution in the name, passed as one argument.
   const auto base = out_dir("quoted");
