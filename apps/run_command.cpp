@@ -350,8 +350,10 @@ int run(const RunOptions& o) {
 
   std::vector<double> row, compute_s;
   // The frame count, plus the parking at the end: the timing series then grows without
-  // reallocating in the loop (a long run still may, past this).
-  compute_s.reserve(static_cast<std::size_t>(sc.duration_s * sc.rate_hz) + 1024);
+  // reallocating in the loop. At most an hour's frames (29 MB at 1000 Hz) are reserved: a
+  // longer run grows it, one copy per doubling, and a frame that takes it overruns.
+  const double reserved_frames = std::min(sc.duration_s, 3600.0) * sc.rate_hz + 1024.0;
+  compute_s.reserve(static_cast<std::size_t>(reserved_frames));
   std::vector<comms::maestro::Target> targets;  // reused: no allocation in the frame loop
   targets.reserve(6);
   std::string stop_reason = "end of scenario";
