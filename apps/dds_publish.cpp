@@ -18,8 +18,8 @@ void put(double (&out)[N], const Eigen::Ref<const Eigen::VectorXd>& v) {
 
 AeroWorks_SimMode sim_mode_of(const FrameOutput& f) {
   if (f.frozen) return AeroWorks_SIM_FAULT;
-  if (f.motion == MotionState::parked || f.motion == MotionState::parking)
-    return AeroWorks_SIM_PARKED;
+  if (f.motion == MotionState::parked) return AeroWorks_SIM_PARKED;
+  if (f.motion == MotionState::parking) return AeroWorks_SIM_PARKING;
   if (f.paused) return AeroWorks_SIM_PAUSED;
   return AeroWorks_SIM_RUNNING;
 }
@@ -29,6 +29,7 @@ const char* to_string(AeroWorks_SimMode mode) {
     case AeroWorks_SIM_RUNNING: return "running";
     case AeroWorks_SIM_PAUSED: return "paused";
     case AeroWorks_SIM_PARKED: return "parked";
+    case AeroWorks_SIM_PARKING: return "parking";
     case AeroWorks_SIM_FAULT: return "fault";
   }
   return "?";

@@ -13,10 +13,11 @@
 //                  z is the neutral height, negative: z points down), leg lengths, servo
 //                  angles in rad (0 for linear actuators), Maestro targets, the limited,
 //                  OUT OF RANGE and COM flags.
-//   SimStatus      mode: FAULT when the aircraft is frozen (fault_text says why), PARKED
-//                  when the platform is parked or parking, PAUSED when paused, otherwise
-//                  RUNNING; COM, OUT OF RANGE, the nominal rate, the last frame's compute
-//                  time, the standard deviation of the wake-up lateness, frames, overruns.
+//   SimStatus      mode: FAULT when the aircraft is frozen (fault_text says why), PARKING
+//                  while the platform moves to its park pose, PARKED once there, PAUSED
+//                  when paused, otherwise RUNNING; COM, OUT OF RANGE, the nominal rate, the last
+//                  frame's compute time, the standard deviation of the wake-up lateness, frames,
+//                  overruns.
 // SI units throughout. The fill functions write into caller-owned samples: no allocation.
 #pragma once
 

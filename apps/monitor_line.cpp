@@ -71,6 +71,7 @@ std::string monitor_line(const std::optional<AeroWorks_AircraftState>& aircraft,
       case AeroWorks_SIM_RUNNING: break;
       case AeroWorks_SIM_PAUSED: out += " PAUSE"; break;
       case AeroWorks_SIM_PARKED: out += " PARKED"; break;
+      case AeroWorks_SIM_PARKING: out += " PARKING"; break;
       case AeroWorks_SIM_FAULT: {
         // The array may arrive without its terminator: read no further than its end.
         const std::size_t n = strnlen(status->fault_text, sizeof status->fault_text);

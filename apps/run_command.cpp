@@ -115,6 +115,7 @@ StatusView status_of(const FrameOutput& f, ComState com) {
   v.com = com;
   v.out_of_range = f.command.out_of_range;
   v.paused = f.paused;
+  v.parking = f.motion == MotionState::parking;
   v.fault = f.fault;
   return v;
 }

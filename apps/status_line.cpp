@@ -38,7 +38,8 @@ std::string format_status(const StatusView& v, bool colour) {
       v.t_s, v.alt_m, v.airspeed_mps, v.roll_deg, v.pitch_deg, v.heading_deg, v.plat_x_m,
       v.plat_y_m, v.plat_z_m, v.plat_roll_deg, v.plat_pitch_deg, v.plat_yaw_deg, com,
       badge("OUT OF RANGE", "97;41", v.out_of_range, colour),
-      badge("PAUSE", "30;43", v.paused, colour));
+      v.parking ? badge("PARKING", "30;43", true, colour)
+                : badge("PAUSE", "30;43", v.paused, colour));
   if (!v.fault.empty()) line += fmt::format("  FAULT: {}", v.fault);
   return line;
 }

@@ -21,7 +21,8 @@ struct StatusView {
   ComState com = ComState::off;
   bool out_of_range = false;
   bool paused = false;
-  std::string fault;  // empty when none
+  bool parking = false;  // the platform on its way to the park pose: shown instead of PAUSE
+  std::string fault;     // empty when none
 };
 
 // One line, without a newline. With colour, indicators use the thesis's colours (COM green

@@ -110,12 +110,15 @@ TEST_CASE("samples carry the IDL's order and units") {
   CHECK(p.com_connected);
 }
 
-TEST_CASE("SimStatus mode: a fault outranks parked, parked outranks paused") {
+TEST_CASE("SimStatus mode: a fault outranks parking and parked, which outrank paused") {
   FrameOutput f = sample_frame();
   CHECK(sim_mode_of(f) == AeroWorks_SIM_RUNNING);
   f.paused = true;
   CHECK(sim_mode_of(f) == AeroWorks_SIM_PAUSED);
-  f.motion = MotionState::parking;
+  f.motion = MotionState::parking;  // the park pauses the aircraft; the platform still moves
+  CHECK(sim_mode_of(f) == AeroWorks_SIM_PARKING);
+  CHECK(std::string(to_string(AeroWorks_SIM_PARKING)) == "parking");
+  f.motion = MotionState::parked;
   CHECK(sim_mode_of(f) == AeroWorks_SIM_PARKED);
   f.frozen = true;
   CHECK(sim_mode_of(f) == AeroWorks_SIM_FAULT);

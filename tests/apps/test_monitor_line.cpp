@@ -110,4 +110,10 @@ TEST_CASE("without samples each part says so, and a paused simulator shows PAUSE
   s.mode = AeroWorks_SIM_PAUSED;
   CHECK(monitor_line(std::nullopt, std::nullopt, s, true) ==
         "aircraft: -- | platform: -- | --- PAUSE");
+  s.mode = AeroWorks_SIM_PARKING;
+  CHECK(monitor_line(std::nullopt, std::nullopt, s, true) ==
+        "aircraft: -- | platform: -- | --- PARKING");
+  s.mode = AeroWorks_SIM_PARKED;
+  CHECK(monitor_line(std::nullopt, std::nullopt, s, true) ==
+        "aircraft: -- | platform: -- | --- PARKED");
 }

@@ -22,6 +22,10 @@ TEST_CASE("indicators show the state they stand for") {
   // In colour the disconnected COM badge is red (41), PAUSE yellow (43).
   CHECK(format_status(v, true).find("\x1b[97;41m COM ") != std::string::npos);
   CHECK(format_status(v, true).find("\x1b[30;43m PAUSE ") != std::string::npos);
+  // Parking pauses the aircraft while the platform still moves: said as such.
+  v.parking = true;
+  CHECK(format_status(v, false).find("[PARKING]") != std::string::npos);
+  CHECK(format_status(v, false).find("PAUSE") == std::string::npos);
 }
 
 TEST_CASE("progress bar fills in proportion and clamps") {
