@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "apps/motion_supervisor.hpp"
@@ -20,6 +21,22 @@ double distance(const Pose& a, const Pose& b) {
          std::abs(a.pitch_rad - b.pitch_rad) + std::abs(a.yaw_rad - b.yaw_rad);
 }
 
+// Steps the supervisor `frames` times on `cue` from the pose `start`: where it ends, and
+// its largest step from one frame to the next.
+struct Path {
+  Pose last;
+  double max_step = 0.0;
+};
+Path walk(MotionSupervisor& m, const Pose& cue, double dt, int frames, const Pose& start) {
+  Path path{start};
+  for (int i = 0; i < frames; ++i) {
+    const Pose p = m.step(cue, dt);
+    path.max_step = std::max(path.max_step, distance(p, path.last));
+    path.last = p;
+  }
+  return path;
+}
+
 }  // namespace
 
 TEST_CASE("engage rises from park to the cue without a jump, then follows the cue") {
@@ -29,17 +46,11 @@ TEST_CASE("engage rises from park to the cue without a jump, then follows the cu
   cue.pitch_rad = 0.02;
   CHECK(distance(m.step(cue, dt), lowered()) == 0.0);  // parked: ignores the cue
   m.engage();
-  Pose last = lowered();
-  double max_step = 0.0;
-  for (int i = 0; i < 200; ++i) {
-    const Pose p = m.step(cue, dt);
-    max_step = std::max(max_step, distance(p, last));
-    last = p;
-  }
+  const Path rise = walk(m, cue, dt, 200, lowered());
   CHECK(m.state() == MotionState::running);
-  CHECK(distance(last, cue) < 1e-12);
+  CHECK(distance(rise.last, cue) < 1e-12);
   // A smooth-step over 3 s from 5 cm: peak speed 1.5 * 0.05 / 3 m/s -> per frame at 40 Hz.
-  CHECK(max_step < 1.5 * (0.05 + 0.02) / 3.0 * dt * 1.01);
+  CHECK(rise.max_step < 1.5 * (0.05 + 0.02) / 3.0 * dt * 1.01);
 }
 
 TEST_CASE("pause holds the pose and resume continues from it") {
@@ -131,17 +142,11 @@ TEST_CASE("restart_from: each state goes on from where the platform really is, w
   MotionSupervisor follow = running();
   follow.restart_from(held);
   CHECK(follow.state() == MotionState::engaging);
-  Pose last = held;
-  double max_step = 0.0;
-  for (int i = 0; i < 40; ++i) {
-    const Pose p = follow.step(cue, dt);
-    max_step = std::max(max_step, distance(p, last));
-    last = p;
-  }
+  const Path back = walk(follow, cue, dt, 40, held);
   CHECK(follow.state() == MotionState::running);
-  CHECK(distance(last, cue) < 1e-12);
+  CHECK(distance(back.last, cue) < 1e-12);
   // The smooth-step's peak speed over 0.1 s from 0.05 rad, per frame.
-  CHECK(max_step <= 1.5 * 0.05 / 0.1 * dt * 1.01);
+  CHECK(back.max_step <= 1.5 * 0.05 / 0.1 * dt * 1.01);
 
   // Paused: held where the platform is, not where it was asked to be.
   MotionSupervisor paused = running();
