@@ -358,6 +358,7 @@ int run(const RunOptions& o) {
   std::vector<comms::maestro::Target> targets;  // reused: no allocation in the frame loop
   targets.reserve(6);
   std::string stop_reason = "end of scenario";
+  double stop_t_s = 0.0;  // when the run began to park
   std::string log_error;  // the log's first failed write; no row is written after it
   // As if connected before the first frame, so that a port that could not be opened is said.
   comms::LinkState serial_state = comms::LinkState::connected;
@@ -425,6 +426,7 @@ int run(const RunOptions& o) {
   for (double t = 0.0;; t += dt) {
     if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen ||
                      !log_error.empty())) {
+      stop_t_s = sim.last().t_s;
       stop_reason = stop_requested()     ? "stopped by signal"
                     : sim.last().frozen  ? sim.last().fault
                     : !log_error.empty() ? "log write failed"
@@ -729,7 +731,12 @@ int run(const RunOptions& o) {
   }
   for (const nlohmann::json& v : failed)
     console.err("aeroworks run: {}: {}\n", sc.file, v.get<std::string>());
-  return failed.empty() ? 0 : 1;
+  // A fault froze the aircraft: the scenario was not flown to its end.
+  if (sim.last().frozen) {
+    console.err("aeroworks run: {}: stopped by a fault at {:.3f} s: {}\n", sc.file, stop_t_s,
+                sim.last().fault);
+  }
+  return failed.empty() && !sim.last().frozen ? 0 : 1;
 }
 
 }  // namespace

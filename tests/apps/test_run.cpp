@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -252,6 +253,36 @@ TEST_CASE("flap settings beyond the aircraft's travel fail the run's set-up at t
   CHECK(error_of("full.yaml", [](std::string& t) {
           replace_once(t, "inputs:\n", "inputs:\n  - {t_s: 1, control: flaps_deg, set: 30}\n");
         }) == "no error");
+}
+
+TEST_CASE("a fault ends the run with status 1, parked, and says when and why") {
+  // The cruise 20 m above the runway, pushed 30 deg nose down, with no expect limits.
+  const auto dir = out_dir("fault");
+  const auto file = scenario_copy("cruise.yaml", dir / "dive.yaml", [](std::string& text) {
+    replace_once(text, "  alt_m: 1000\n", "  alt_m: 20\n");
+    replace_once(text, "  euler_deg: [0, 0, 90]\n", "  euler_deg: [0, -30, 90]\n");
+    replace_once(text, "  trim: level\n", "");
+    text = text.substr(0, text.find("expect:"));
+  });
+  const auto err = dir / "err.txt";
+  CHECK(run_aeroworks(file.string() + " --fast --out " + dir.string() + " 2>" + err.string()) == 1);
+  const auto s = summary(dir);
+  CHECK(s["stop_reason"] == "ground impact");
+  CHECK(s["parked"] == true);
+  // 20 m at 50 m/s down a 30 deg path: the ground in about 0.8 s.
+  const CsvTable log = read_csv(dir / "log.csv");
+  const std::size_t frozen = log.index("frozen");
+  std::size_t first = 0;
+  while (first < log.rows.size() && log.rows[first][frozen] == 0.0) ++first;
+  REQUIRE(first < log.rows.size());
+  const double t_fault = log.rows[first][log.index("t_s")];
+  CHECK(t_fault == doctest::Approx(0.8).epsilon(0.5));
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::ostringstream said;
+  said << "stopped by a fault at " << std::fixed << std::setprecision(3) << t_fault
+       << " s: ground impact";
+  CHECK_MESSAGE(text.find(said.str()) != std::string::npos, text);
 }
 
 TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
