@@ -16,16 +16,26 @@ namespace {
 
 constexpr std::size_t flush_threshold = 64 * 1024;
 
-void write_all(int fd, const std::string& data, const std::string& path) {
+// Writes all of `data`, which ends on a whole row, at `offset`, the file's end. A write
+// that fails (a full disk, the file size limit) cuts the file back to its last whole row,
+// so that it never ends part-way through one; returns the new end.
+off_t write_rows(int fd, off_t offset, const std::string& data, const std::string& path) {
   std::size_t done = 0;
   while (done < data.size()) {
     const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
+      const int error = errno;
+      const std::size_t newline = done == 0 ? std::string::npos : data.rfind('\n', done - 1);
+      const std::size_t whole = newline == std::string::npos ? 0 : newline + 1;
+      if (::ftruncate(fd, offset + static_cast<off_t>(whole)) != 0) {
+        // The file keeps its partial row; the write's error is still the one to report.
+      }
+      throw std::runtime_error(path + ": write failed: " + std::strerror(error));
     }
     done += static_cast<std::size_t>(n);
   }
+  return offset + static_cast<off_t>(done);
 }
 
 }  // namespace
@@ -75,7 +85,7 @@ void CsvLog::flush() {
   // buffer again (the destructor flushes) would repeat that part, so it is let go.
   std::string pending;
   pending.swap(buffer_);
-  write_all(fd_, pending, path_);
+  end_ = write_rows(fd_, end_, pending, path_);
   pending.clear();
   buffer_.swap(pending);  // keeps the buffer's capacity: no allocation per flush
 }

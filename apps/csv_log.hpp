@@ -3,6 +3,8 @@
 // that is stopped (SIGINT, SIGTERM, a fault) leaves a file whose every line is complete.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <span>
 #include <string>
@@ -22,7 +24,8 @@ class CsvLog {
   // are written as "nan" so a fault stays visible in the log.
   void row(std::span<const double> values);
   // Writes what is buffered; throws std::runtime_error naming the path when the write
-  // fails, after which the buffered rows are dropped (the file ends where the write did).
+  // fails, after which the buffered rows are dropped and the file is cut back to its last
+  // whole row.
   void flush();
 
   const std::vector<std::string>& columns() const { return columns_; }
@@ -30,6 +33,7 @@ class CsvLog {
 
  private:
   int fd_ = -1;
+  off_t end_ = 0;  // bytes written: the file ends on a whole row there
   std::string path_;
   std::vector<std::string> columns_;
   std::string buffer_;

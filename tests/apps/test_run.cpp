@@ -435,6 +435,20 @@ TEST_CASE("a log that cannot be written parks the platform and fails the run nam
   const auto rows = static_cast<std::size_t>(
       std::count(std::istreambuf_iterator<char>(written), std::istreambuf_iterator<char>(), '\n'));
   CHECK(s["serial"]["frames_sent"].get<std::size_t>() >= rows + 3 * 40);
+  // The file ends on a whole row, not where the refused write stopped: every line has
+  // the header's number of cells, and the last ends in a newline.
+  std::ifstream again(dir / "log.csv");
+  const std::string text((std::istreambuf_iterator<char>(again)), {});
+  REQUIRE(!text.empty());
+  CHECK(text.back() == '\n');
+  std::istringstream lines(text);
+  std::string header, line;
+  std::getline(lines, header);
+  const auto cells = std::count(header.begin(), header.end(), ',');
+  bool whole = true;
+  while (std::getline(lines, line))
+    whole = whole && std::count(line.begin(), line.end(), ',') == cells;
+  CHECK(whole);
   CHECK(s["serial"]["frames_dropped"] == 0);
 }
 
