@@ -85,10 +85,6 @@ void check_gear_at_start(const Scenario& sc, const ac::Aircraft& aircraft,
       deepest_m));
 }
 
-}  // namespace
-
-namespace {
-
 // Flap settings the scenario sets or ramps to must be ones the aircraft has: its log would
 // record a setting its airframe never took. (Steps, sines and doublets add to whatever the
 // flaps are at; the airframe holds their sum to its travel.)
