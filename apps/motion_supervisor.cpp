@@ -49,6 +49,7 @@ void MotionSupervisor::park() {
   begin_transition(MotionState::parking, park_pose_, timing_.park_s);
   blend_into_cue_ = false;
   pause_pending_ = false;
+  blend_on_resume_ = false;
 }
 
 void MotionSupervisor::pause() {
@@ -61,6 +62,12 @@ void MotionSupervisor::resume() {
   // The washout was frozen with the aircraft, so its cue equals the held pose: following
   // it again is continuous.
   if (state_ == MotionState::paused) state_ = MotionState::running;
+  // Held somewhere else than the cue (restart_from): blend into it instead.
+  if (state_ == MotionState::running && blend_on_resume_) {
+    begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
+    blend_into_cue_ = true;
+  }
+  blend_on_resume_ = false;
   pause_pending_ = false;
 }
 
@@ -86,8 +93,12 @@ void MotionSupervisor::input_restored() {
 void MotionSupervisor::restart_from(const platform::Pose& at) {
   last_ = at;
   switch (state_) {
-    case MotionState::parked:         // the park pose, whatever came before
-    case MotionState::paused: break;  // held where the platform is
+    case MotionState::parked:
+      begin_transition(MotionState::parking, park_pose_, timing_.park_s);
+      break;
+    case MotionState::paused:  // held where the platform is; the resume blends from there
+      blend_on_resume_ = true;
+      break;
     case MotionState::running:
     case MotionState::engaging:
       begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);

@@ -41,7 +41,8 @@ class MotionSupervisor {
   void input_restored();  // back to following the cue
   // The platform is known to be at `at`, not where the last frames asked (its actuators
   // missed them): what was under way starts again from there. Following the cue becomes a
-  // blend into it, a transition starts over; a pause holds there.
+  // blend into it, a transition starts over (parked: a park from there); a pause holds
+  // there, and its resume blends into the cue.
   void restart_from(const platform::Pose& at);
 
   // One frame: the pose to command, given the cue the washout computed this frame.
@@ -59,8 +60,9 @@ class MotionSupervisor {
   platform::Pose last_;  // last commanded pose
   platform::Pose from_, to_;
   double elapsed_s_ = 0.0, duration_s_ = 0.0;
-  bool blend_into_cue_ = false;  // engaging / resuming: the target is the moving cue
-  bool pause_pending_ = false;   // paused while engaging
+  bool blend_into_cue_ = false;   // engaging / resuming: the target is the moving cue
+  bool pause_pending_ = false;    // paused while engaging
+  bool blend_on_resume_ = false;  // restarted while paused: the resume blends into the cue
 };
 
 }  // namespace aw::apps

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -313,13 +314,6 @@ int run(const RunOptions& o) {
   std::vector<std::string> columns = run_log_columns();
   columns.emplace_back("input_source");  // InputSource (apps/input_sources.hpp)
   columns.emplace_back("input_health");  // LinkHealth: 0 live, 1 holding, 2 lost
-  CsvLog log(out_dir / "log.csv", columns);
-  // summary.json is written after the park: a place it cannot be written is said now, and
-  // an older run's summary does not stand beside this run's log meanwhile.
-  const std::filesystem::path summary_path = out_dir / "summary.json";
-  if (!std::ofstream(summary_path)) {
-    throw std::runtime_error(summary_path.string() + ": cannot create: " + std::strerror(errno));
-  }
   std::vector<ExpectCheck> checks;
   for (const Expectation& x : sc.expect) {
     const auto& cols = run_log_columns();
@@ -330,6 +324,13 @@ int run(const RunOptions& o) {
     }
     checks.push_back({x, static_cast<std::size_t>(it - cols.begin()), std::nullopt});
   }
+  // summary.json is written after the park: a place it cannot be written is said now,
+  // before the log is begun, and an older run's summary never stands beside this run's log.
+  const std::filesystem::path summary_path = out_dir / "summary.json";
+  if (!std::ofstream(summary_path)) {
+    throw std::runtime_error(summary_path.string() + ": cannot create: " + std::strerror(errno));
+  }
+  CsvLog log(out_dir / "log.csv", columns);
 
   install_stop_handlers();
   Console console;
@@ -350,10 +351,12 @@ int run(const RunOptions& o) {
   for (const Event& e : events_between(sc, -1.0, 0.0)) sim.apply(e);
 
   std::vector<double> row, compute_s;
-  // The frame count, plus the parking at the end: the timing series then grows without
-  // reallocating in the loop. At most an hour's frames (29 MB at 1000 Hz) are reserved: a
-  // longer run grows it, one copy per doubling, and a frame that takes it overruns.
-  const double reserved_frames = std::min(sc.duration_s, 3600.0) * sc.rate_hz + 1024.0;
+  // The frame count, plus the parking at the end (twice over, for a park that starts over
+  // after a reconnect): the timing series then grows without reallocating in the loop. At
+  // most an hour's frames (29 MB at 1000 Hz) are reserved: a longer run grows it, one copy
+  // per doubling, and a frame that takes it overruns.
+  const double reserved_frames =
+      (std::min(sc.duration_s, 3600.0) + 2.0 * MotionTiming{}.park_s) * sc.rate_hz + 1024.0;
   compute_s.reserve(static_cast<std::size_t>(reserved_frames));
   std::vector<comms::maestro::Target> targets;  // reused: no allocation in the frame loop
   targets.reserve(6);
@@ -373,7 +376,6 @@ int run(const RunOptions& o) {
     platform::Pose head_request;
     platform::Pose pose;
     platform::PerLeg positions;
-    std::array<std::uint16_t, 6> targets;
   };
   std::optional<SentCommand> sent;
   std::uint64_t connects_seen = 0;
@@ -423,7 +425,11 @@ int run(const RunOptions& o) {
   };
 
   console.set_never_waits(true);
-  for (double t = 0.0;; t += dt) {
+  // Frame k starts at k / rate_hz exactly (no running sum to drift), and takes the inputs
+  // and events timed since the last frame's start: those at 0 were applied above.
+  for (std::int64_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) / sc.rate_hz;
+    const double t_before = k == 0 ? 0.0 : static_cast<double>(k - 1) / sc.rate_hz;
     if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen ||
                      !log_error.empty())) {
       stop_t_s = sim.last().t_s;
@@ -440,7 +446,7 @@ int run(const RunOptions& o) {
     const double started = monotonic_s();
     if (!parking) {
       const aircraft::ControlInputs script = controls_at(sc, t);
-      for (const Event& e : events_between(sc, t - dt, t)) sim.apply(e);
+      for (const Event& e : events_between(sc, t_before, t)) sim.apply(e);
       const double now_s = monotonic_s();
       const LinkHealth health_before = health;
       const InputSource source_before = source;
@@ -501,16 +507,20 @@ int run(const RunOptions& o) {
         note(t, fmt::format("controls from the {}", to_string(source)));
       }
     }
+    if (maestro) {
+      // The link is serviced (and reconnects) before the frame: back after a loss, the
+      // servos hold the last targets that reached them, and this frame's command goes on
+      // from there.
+      maestro->service();
+      const std::uint64_t connects = port->counters().connects;
+      if (connects > connects_seen && connects_seen > 0 && sent) {
+        sim.actuators_rest_at(sent->head_request, sent->pose, sent->positions);
+      }
+      connects_seen = connects;
+    }
     const FrameOutput& f = sim.frame(controls, external);
     report_dds_log(f.t_s, false);
     if (maestro) {
-      maestro->service();
-      // Back after a loss: the servos hold the last targets that reached them. They get
-      // those again this frame, and the limiter goes on from there.
-      const std::uint64_t connects = port->counters().connects;
-      const bool reconnected = connects > connects_seen && connects_seen > 0 && sent.has_value();
-      connects_seen = connects;
-      if (reconnected) sim.actuators_rest_at(sent->head_request, sent->pose, sent->positions);
       // A serial link that fails, is lost or comes back: said on stderr with its reason.
       if (port->state() != serial_state) {
         serial_state = port->state();
@@ -529,7 +539,7 @@ int run(const RunOptions& o) {
                            fmt::join(comms::maestro::ErrorFlags{fresh}.names(), ", ")));
       }
       targets.clear();
-      for (const std::uint16_t q : reconnected ? sent->targets : f.maestro_targets) {
+      for (const std::uint16_t q : f.maestro_targets) {
         if (const auto target = comms::maestro::Target::try_pulse_us(q / 4.0))
           targets.push_back(*target);
       }
@@ -539,9 +549,7 @@ int run(const RunOptions& o) {
       if (ok && port->state() == comms::LinkState::connected &&
           maestro->send_targets(targets) == comms::WriteResult::sent) {
         ++serial_sent;
-        if (!reconnected)
-          sent =
-              SentCommand{f.head_request, f.command.pose, f.command.positions, f.maestro_targets};
+        sent = SentCommand{f.head_request, f.command.pose, f.command.positions};
       } else {
         ++serial_dropped;
       }

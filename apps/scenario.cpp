@@ -280,6 +280,7 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
     const YamlList l = root.list("inputs");
     for (std::size_t i = 0; i < l.size(); ++i) {
       s.inputs.push_back(read_input(l.map(i), s.duration_s));
+      s.inputs.back().index = static_cast<int>(i);
       reached(l.map(i), s.inputs.back().t_s);
     }
   }

@@ -43,6 +43,7 @@ struct ControlInput {
   double duration_s = 0.0;    // ramp, doublet, sine; step: 0 = held to the end
   double frequency_hz = 0.0;  // sine
   int line = 0;               // of its value in the scenario file, for messages
+  int index = -1;             // its place in the file's inputs list; -1: added by an event
 };
 
 enum class EventKind { release_brakes, pause, resume, turbulence, wind, park };

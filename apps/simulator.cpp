@@ -102,11 +102,9 @@ void check_scenario_flaps(const Scenario& scenario, const ac::Aircraft& aircraft
     check(scenario.initial.controls.flaps_deg, scenario.initial.flaps_line,
           "initial.controls.flaps_deg");
   }
-  // The file's inputs come first (releasing the brakes adds brake inputs after them).
-  for (std::size_t i = 0; i < scenario.inputs.size(); ++i) {
-    const ControlInput& in = scenario.inputs[i];
+  for (const ControlInput& in : scenario.inputs) {
     if (in.control != Control::flaps_deg) continue;
-    const std::string at = "inputs[" + std::to_string(i) + "].";
+    const std::string at = "inputs[" + std::to_string(in.index) + "].";
     if (in.shape == InputShape::set) check(in.value, in.line, at + "set");
     if (in.shape == InputShape::ramp) check(in.value, in.line, at + "ramp");
   }
@@ -277,7 +275,8 @@ const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
       freeze(std::string("aircraft model failed: ") + e.what());
     }
   }
-  out_.t_s += dt_;
+  ++frames_;
+  out_.t_s = static_cast<double>(frames_) / setup_.scenario.rate_hz;
 
   // 3. cue at the pilot's head
   cueing::WashoutInput cue;

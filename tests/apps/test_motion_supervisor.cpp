@@ -148,12 +148,32 @@ TEST_CASE("restart_from: each state goes on from where the platform really is, w
   // The smooth-step's peak speed over 0.1 s from 0.05 rad, per frame.
   CHECK(back.max_step <= 1.5 * 0.05 / 0.1 * dt * 1.01);
 
-  // Paused: held where the platform is, not where it was asked to be.
+  // Paused: held where the platform is, not where it was asked to be; the resume then
+  // blends from there into the cue, which the frozen washout still holds at 0.1 rad.
   MotionSupervisor paused = running();
   paused.pause();
   paused.restart_from(held);
   CHECK(paused.step(cue, dt).roll_rad == 0.05);
   CHECK(paused.state() == MotionState::paused);
+  paused.resume();
+  CHECK(paused.state() == MotionState::engaging);
+  const Path resumed = walk(paused, cue, dt, 40, held);
+  CHECK(resumed.max_step <= 1.5 * 0.05 / 0.1 * dt * 1.01);
+  CHECK(distance(resumed.last, cue) < 1e-12);
+  // A plain pause and resume still follows the cue at once: nothing to blend from.
+  MotionSupervisor plain = running();
+  plain.pause();
+  plain.resume();
+  CHECK(plain.state() == MotionState::running);
+
+  // Parked (a park event ran its course): the park starts over from the held pose.
+  MotionSupervisor parked = running();
+  parked.park();
+  walk(parked, cue, dt, 130, cue);
+  REQUIRE(parked.parked());
+  parked.restart_from(held);
+  CHECK(parked.state() == MotionState::parking);
+  CHECK(distance(parked.step(cue, dt), held) < 0.05 * 0.01);
 
   // Parking: the park starts over from the held pose and takes its full time.
   MotionSupervisor parking = running();

@@ -285,6 +285,31 @@ TEST_CASE("a fault ends the run with status 1, parked, and says when and why") {
   CHECK_MESSAGE(text.find(said.str()) != std::string::npos, text);
 }
 
+TEST_CASE("an input and an event on the last frame take effect there") {
+  // 2 s at 40 Hz: the last frame starts at 1.975 s, where a sum of 79 steps of 0.025 s
+  // falls short of the time the scenario gives.
+  const auto dir = out_dir("last-frame");
+  const auto file = scenario_copy("cruise.yaml", dir / "last.yaml", [](std::string& text) {
+    replace_once(text, "duration_s: 60\n", "duration_s: 2\n");
+    text = text.substr(0, text.find("expect:"));
+    text += "inputs:\n  - {t_s: 1.975, control: elevator, set: 0.05}\n";
+    text += "events:\n  - {t_s: 1.975, event: pause}\n";
+  });
+  REQUIRE(run_aeroworks(file.string() + " --fast --out " + dir.string()) == 0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  const std::size_t t = log.index("t_s"), elevator = log.index("elevator"),
+                    paused = log.index("paused");
+  // The row of the frame from 1.975 to 2.0 s, the last before the park.
+  std::size_t last = 0;
+  while (last < log.rows.size() && log.rows[last][t] < 2.0 - 1e-9) ++last;
+  REQUIRE(last < log.rows.size());
+  CHECK(log.rows[last][t] == doctest::Approx(2.0));
+  CHECK(log.rows[last][elevator] == 0.05);
+  CHECK(log.rows[last][paused] == 1.0);
+  CHECK(log.rows[last - 1][elevator] != 0.05);
+  CHECK(log.rows[last - 1][paused] == 0.0);
+}
+
 TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
   const auto dir = out_dir("expect");
   const auto file = scenario_copy("cruise.yaml", dir / "expect.yaml", [](std::string& text) {
@@ -463,10 +488,8 @@ TEST_CASE("a summary.json that cannot be written is said before the first frame"
   CHECK_MESSAGE(text.find((dir / "summary.json").string() + ": cannot create: Is a directory") !=
                     std::string::npos,
                 text);
-  // Not one frame flown: the log holds its header alone.
-  std::ifstream log(dir / "log.csv");
-  CHECK(std::count(std::istreambuf_iterator<char>(log), std::istreambuf_iterator<char>(), '\n') ==
-        1);
+  // Not one frame flown, not even the log begun.
+  CHECK_FALSE(std::filesystem::exists(dir / "log.csv"));
 }
 
 TEST_CASE("an output folder's name is a path, never a command") {
@@ -601,12 +624,14 @@ TEST_CASE("a serial link that comes back goes on from the pose the servos held, 
   const auto a = frames(before), b = frames(after);
   REQUIRE(a.size() > 40);
   REQUIRE(b.size() > 80);
-  // The first frame after is the pose the servos held: no jump.
-  CHECK(b.front() == a.back());
-  // From there the platform blends back into its cue, no faster than it moved before.
+  // From the pose the servos held the platform blends back into its cue, no faster than it
+  // moved before the loss: the first frame after too (one the first peer was sent but did
+  // not read before it closed is one frame of that motion).
   const int moving = largest_step(a, a.size() - 40, a.size());
   CHECK(moving > 5);  // it was rolling
-  CHECK(largest_step(b, 0, 80) <= moving);
+  std::vector<std::vector<int>> join = {a.back()};
+  join.insert(join.end(), b.begin(), b.begin() + 80);
+  CHECK(largest_step(join, 0, join.size()) <= moving);
 }
 
 TEST_CASE("error bits the Maestro reports are said once each and listed in the summary") {
