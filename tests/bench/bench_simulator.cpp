@@ -53,13 +53,16 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
     bench.PauseTiming();
     Simulator sim(setup);  // the initial trim is not part of a frame
     const Scenario& sc = sim.setup().scenario;
-    const double dt = sim.dt_s();
     sim.engage();
     for (const Event& e : events_between(sc, -1.0, 0.0)) sim.apply(e);
     bench.ResumeTiming();
-    for (double t = 0.0; t < sc.duration_s - 1e-9 && !sim.last().frozen; t += dt) {
+    // Frame times as aeroworks run makes them: k / rate_hz, events since the last frame.
+    for (long k = 0;
+         static_cast<double>(k) / sc.rate_hz < sc.duration_s - 1e-9 && !sim.last().frozen; ++k) {
+      const double t = static_cast<double>(k) / sc.rate_hz;
+      const double t_before = k == 0 ? 0.0 : static_cast<double>(k - 1) / sc.rate_hz;
       const aw::aircraft::ControlInputs controls = controls_at(sc, t);
-      for (const Event& e : events_between(sc, t - dt, t)) sim.apply(e);
+      for (const Event& e : events_between(sc, t_before, t)) sim.apply(e);
       const aw::aircraft::IntegratorStats before = sim.integrator_stats();
       const auto start = std::chrono::steady_clock::now();
       benchmark::DoNotOptimize(sim.frame(controls));
