@@ -545,9 +545,10 @@ int run(const RunOptions& o) {
       }
       const bool ok = targets.size() == f.maestro_targets.size();
       // A target that cannot be encoded is never sent: the frame is dropped and counted.
-      // Nor is a frame while the link is down: it reconnects in service() alone, above.
+      // Nor is a frame while the link is down: it reconnects in service() alone, above. A
+      // pending frame is written whole before the next one: it reaches the servos too.
       if (ok && port->state() == comms::LinkState::connected &&
-          maestro->send_targets(targets) == comms::WriteResult::sent) {
+          maestro->send_targets(targets) != comms::WriteResult::dropped) {
         ++serial_sent;
         sent = SentCommand{f.head_request, f.command.pose, f.command.positions};
       } else {
@@ -611,6 +612,20 @@ int run(const RunOptions& o) {
       log.flush();
     } catch (const std::runtime_error& e) {
       log_error = e.what();
+    }
+  }
+  if (maestro) {
+    // The park's last frame may still be going out: give it up to 0.2 s to finish, or
+    // count it as not sent.
+    const double give_up = monotonic_s() + 0.2;
+    while (port->has_pending_tail() && port->state() == comms::LinkState::connected &&
+           monotonic_s() < give_up) {
+      port->service();
+      if (port->has_pending_tail()) poll(nullptr, 0, 1);
+    }
+    if (port->has_pending_tail()) {
+      --serial_sent;
+      ++serial_dropped;
     }
   }
   const double wall_s = monotonic_s() - wall_start;

@@ -75,13 +75,16 @@ int exit_status(pid_t pid) {
 }
 
 // The far end of a pseudo-terminal, standing in for a Maestro: what the run writes to it.
-// Given error bits, it answers every Get Errors (0xA1, never a data byte) with them.
+// Given error bits, it answers every Get Errors (0xA1, never a data byte) with them; given
+// a deaf time, it reads nothing for that long, as a Maestro whose USB link stalls.
 class PtyPeer {
  public:
-  explicit PtyPeer(std::uint16_t error_bits = 0) {
+  explicit PtyPeer(std::uint16_t error_bits = 0,
+                   std::chrono::milliseconds deaf = std::chrono::milliseconds(0)) {
     REQUIRE(openpty(&master_, &slave_, name_, nullptr, nullptr) == 0);
     // The slave stays open in this process too, so the device exists until the run opens it.
-    reader_ = std::thread([this, error_bits] {
+    reader_ = std::thread([this, error_bits, deaf] {
+      std::this_thread::sleep_for(deaf);
       std::uint8_t buf[4096];
       while (!done_) {
         pollfd p{master_, POLLIN, 0};
@@ -651,6 +654,26 @@ TEST_CASE("error bits the Maestro reports are said once each and listed in the s
   const std::string said = "serial " + peer.device() + ": the Maestro reports ";
   CHECK_MESSAGE(text.find(said + "serial_overrun, serial_protocol") != std::string::npos, text);
   CHECK(text.find(said) == text.rfind(said));  // once, not at every reply
+}
+
+TEST_CASE("a stalled serial link: every frame counted as sent arrives whole") {
+  // At 1000 Hz the first 2.5 s are 2500 frames of 15 bytes, beyond the 20 KiB or so a
+  // pseudo-terminal holds unread: some frames go out part-way and are finished later,
+  // others are dropped.
+  PtyPeer peer(0, std::chrono::milliseconds(2500));
+  const auto dir = out_dir("serial-stall");
+  REQUIRE(run_aeroworks((source / "data/scenarios/roll.yaml").string() +
+                        " --duration 1 --rate 1000 --serial " + peer.device() + " --out " +
+                        dir.string()) == 0);
+  const auto decoded = aw::test::decode_maestro(peer.stop());
+  CHECK(decoded.errors.empty());  // no frame cut or mixed into another
+  const auto frames = std::count_if(decoded.commands.begin(), decoded.commands.end(),
+                                    [](const auto& c) { return c.name == "set_multiple_targets"; });
+  const auto serial = summary(dir)["serial"];
+  CHECK(serial["frames_dropped"].get<long>() > 0);  // the stall did fill the link
+  CHECK(serial["frames_sent"].get<long>() == frames);
+  CHECK(serial["frames_sent"].get<long>() + serial["frames_dropped"].get<long>() ==
+        summary(dir)["frames"].get<long>());
 }
 
 TEST_CASE("--serial with --fast is refused before the first frame") {
