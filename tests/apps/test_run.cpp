@@ -601,6 +601,9 @@ TEST_CASE("a serial link that comes back goes on from the pose the servos held, 
     return status;
   };
   read_for(*first, before, std::chrono::milliseconds(5600), 0);  // the roll starts at 5 s
+  // Unplugged: the device path leads nowhere first, so that the run's retries cannot open
+  // the freed pseudo-terminal's number once another test's pty takes it.
+  device.point_at("/nonexistent/aeroworks-unplugged");
   first.reset();
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));
   aw::test::PtyPeer second;
