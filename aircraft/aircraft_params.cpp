@@ -6,6 +6,7 @@
 
 #include "aircraft/airframe.hpp"
 #include "aircraft/reference_point.hpp"
+#include "common/units.hpp"
 
 namespace aw::aircraft {
 
@@ -176,6 +177,19 @@ Aircraft load_aircraft(const std::filesystem::path& file, std::optional<double> 
   }
   root.finish();
   return aircraft;
+}
+
+std::string flap_setting_problem(const Aircraft& aircraft, double flaps_deg) {
+  double lo = 0.0, hi = 0.0;
+  if (const auto* a = dynamic_cast<const Airframe*>(aircraft.forces.get())) {
+    const SurfaceParams& flaps = a->params().controls[Surface::flaps];
+    lo = units::to_deg(flaps.min_rad);
+    hi = units::to_deg(flaps.max_rad);
+  }
+  if (flaps_deg >= lo - 1e-9 && flaps_deg <= hi + 1e-9) return {};
+  return format_number(flaps_deg) + " deg is outside the flap range of " + aircraft.params.name +
+         ", [" + format_number(lo) + ", " + format_number(hi) + "] deg" +
+         (lo == hi ? " (it has no flaps)" : "");
 }
 
 }  // namespace aw::aircraft

@@ -80,4 +80,9 @@ struct Aircraft {
 Aircraft load_aircraft(const std::filesystem::path& file,
                        std::optional<double> xcg_mac = std::nullopt);
 
+// Why the aircraft's flaps cannot be set to flaps_deg ("40 deg is outside the flap range of
+// NAME, [0, 30] deg"), or empty when they can. An aircraft without flaps (or without an
+// airframe force model) takes 0 only.
+std::string flap_setting_problem(const Aircraft& aircraft, double flaps_deg);
+
 }  // namespace aw::aircraft

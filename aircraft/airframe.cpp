@@ -236,11 +236,4 @@ std::unique_ptr<ForceModel> read_force_model(const YamlMap& root, const Eigen::V
   return std::make_unique<Airframe>(read_airframe_params(root, cg_m));
 }
 
-std::array<double, 2> flap_range_rad(const ForceModel* forces) {
-  const auto* a = dynamic_cast<const Airframe*>(forces);
-  if (a == nullptr) return {0.0, 0.0};
-  const SurfaceParams& flaps = a->params().controls[Surface::flaps];
-  return {flaps.min_rad, flaps.max_rad};
-}
-
 }  // namespace aw::aircraft

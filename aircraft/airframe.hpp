@@ -92,8 +92,4 @@ class Airframe final : public ForceModel {
 AirframeParams read_airframe_params(const YamlMap& root, const Eigen::Vector3d& cg_m);
 std::unique_ptr<ForceModel> read_force_model(const YamlMap& root, const Eigen::Vector3d& cg_m);
 
-// The flap deflections a force model's data allow, [min, max] in radians: [0, 0] for an
-// airframe without flaps, or a model that is no Airframe (or none).
-std::array<double, 2> flap_range_rad(const ForceModel* forces);
-
 }  // namespace aw::aircraft

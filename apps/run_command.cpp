@@ -425,13 +425,14 @@ int run(const RunOptions& o) {
   };
 
   console.set_never_waits(true);
-  // Frame k starts at k / rate_hz exactly (no running sum to drift), and takes the inputs
-  // and events timed since the last frame's start: those at 0 were applied above.
+  // Each frame takes the inputs and events timed since the last frame's start: those at 0
+  // were applied above. After the scenario's frames, the park's.
+  const std::int64_t scenario_frames = frame_count(sc.duration_s, sc.rate_hz);
   for (std::int64_t k = 0;; ++k) {
-    const double t = static_cast<double>(k) / sc.rate_hz;
-    const double t_before = k == 0 ? 0.0 : static_cast<double>(k - 1) / sc.rate_hz;
-    if (!parking && (stop_requested() || t >= sc.duration_s - 1e-9 || sim.last().frozen ||
-                     !log_error.empty())) {
+    const double t = frame_start_s(k, sc.rate_hz);
+    const double t_before = k == 0 ? 0.0 : frame_start_s(k - 1, sc.rate_hz);
+    if (!parking &&
+        (stop_requested() || k >= scenario_frames || sim.last().frozen || !log_error.empty())) {
       stop_t_s = sim.last().t_s;
       stop_reason = stop_requested()     ? "stopped by signal"
                     : sim.last().frozen  ? sim.last().fault

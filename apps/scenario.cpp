@@ -264,11 +264,10 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
   s.duration_s = root.in_range("duration_s", 0.0, 86400.0);
   s.rate_hz = root.in_range("rate_hz", 20.0, 1000.0);
   s.initial = read_initial(root.map("initial"));
-  // Frames run at k / rate_hz while before duration_s, each applying what falls since the
-  // last; what is timed after the last frame would never take effect (time 0 is applied
-  // before the first).
-  const double frames = std::ceil((s.duration_s - 1e-9) * s.rate_hz);
-  const double last_frame_s = frames > 0.0 ? (frames - 1.0) / s.rate_hz : 0.0;
+  // Each frame applies what falls since the last frame's start; what is timed after the
+  // last frame would never take effect (time 0 is applied before the first).
+  const std::int64_t frames = frame_count(s.duration_s, s.rate_hz);
+  const double last_frame_s = frames > 0 ? frame_start_s(frames - 1, s.rate_hz) : 0.0;
   const auto reached = [&](const YamlMap& m, double t_s) {
     if (t_s <= last_frame_s + 1e-9) return;
     m.fail("t_s", "at " + format_number(t_s) + " s it comes after the last frame, at " +
@@ -368,6 +367,15 @@ aircraft::ControlInputs controls_at(const Scenario& scenario, double t_s) {
     put_control(out, in.control, get_control(out, in.control) + add);
   }
   return out;
+}
+
+std::int64_t frame_count(double duration_s, double rate_hz) {
+  return std::max<std::int64_t>(
+      0, static_cast<std::int64_t>(std::ceil((duration_s - 1e-9) * rate_hz)));
+}
+
+double frame_start_s(std::int64_t k, double rate_hz) {
+  return static_cast<double>(k) / rate_hz;
 }
 
 std::vector<Event> events_between(const Scenario& scenario, double t0_s, double t1_s) {

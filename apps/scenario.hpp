@@ -9,6 +9,7 @@
 // while active. All times are seconds of simulation time from the start of the run.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -121,6 +122,11 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
 // The aircraft as the scenario flies it: its gear on the scenario's runway, if the
 // scenario names one. Throws, naming the scenario's line, if the aircraft has no gear.
 aircraft::Aircraft on_scenario_runway(const Scenario& scenario, aircraft::Aircraft aircraft);
+
+// The run's frames: frame k starts at exactly k / rate_hz (no running sum to drift), and a
+// run of duration_s has frame_count of them, those that start before its end.
+std::int64_t frame_count(double duration_s, double rate_hz);
+double frame_start_s(std::int64_t k, double rate_hz);
 
 // The controls at time t: the initial controls, then every input in order.
 aircraft::ControlInputs controls_at(const Scenario& scenario, double t_s);

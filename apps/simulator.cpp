@@ -89,14 +89,9 @@ void check_gear_at_start(const Scenario& sc, const ac::Aircraft& aircraft,
 // record a setting its airframe never took. (Steps, sines and doublets add to whatever the
 // flaps are at; the airframe holds their sum to its travel.)
 void check_scenario_flaps(const Scenario& scenario, const ac::Aircraft& aircraft) {
-  const auto range = ac::flap_range_rad(aircraft.forces.get());
-  const double lo = units::to_deg(range[0]), hi = units::to_deg(range[1]);
   const auto check = [&](double flaps_deg, int line, const std::string& path) {
-    if (flaps_deg >= lo - 1e-9 && flaps_deg <= hi + 1e-9) return;
-    detail::throw_at(scenario.file, line, path,
-                     format_number(flaps_deg) + " deg is outside the flap range of " +
-                         aircraft.params.name + ", [" + format_number(lo) + ", " +
-                         format_number(hi) + "] deg" + (lo == hi ? " (it has no flaps)" : ""));
+    const std::string problem = ac::flap_setting_problem(aircraft, flaps_deg);
+    if (!problem.empty()) detail::throw_at(scenario.file, line, path, problem);
   };
   if (scenario.initial.flaps_line > 0) {
     check(scenario.initial.controls.flaps_deg, scenario.initial.flaps_line,
@@ -276,7 +271,7 @@ const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
     }
   }
   ++frames_;
-  out_.t_s = static_cast<double>(frames_) / setup_.scenario.rate_hz;
+  out_.t_s = frame_start_s(frames_, setup_.scenario.rate_hz);  // this frame's end
 
   // 3. cue at the pilot's head
   cueing::WashoutInput cue;

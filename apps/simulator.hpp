@@ -117,7 +117,7 @@ class Simulator {
   MotionSupervisor supervisor_;
   platform::MotionLimiterState limiter_;
   FrameOutput out_;
-  std::int64_t frames_ = 0;  // out_.t_s is frames_ / rate_hz, exactly
+  std::int64_t frames_ = 0;  // frames computed: out_.t_s is where the next one starts
   bool paused_ = false;
   bool frozen_ = false;
   std::string fault_;

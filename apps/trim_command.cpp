@@ -235,14 +235,8 @@ void prepare_out_dir(const std::filesystem::path& dir) {
 
 // The flap deflections the aircraft's data allow (an aircraft without flaps: only 0).
 void check_flaps(const aircraft::Aircraft& aircraft, double flaps_deg) {
-  const auto range = aircraft::flap_range_rad(aircraft.forces.get());
-  const double lo = units::to_deg(range[0]), hi = units::to_deg(range[1]);
-  if (!(flaps_deg >= lo - 1e-9 && flaps_deg <= hi + 1e-9)) {
-    throw CLI::ValidationError(
-        "--flaps",
-        fmt::format("{:g} deg is outside the flap range of {}, [{:g}, {:g}] deg{}", flaps_deg,
-                    aircraft.params.name, lo, hi, lo == hi ? " (it has no flaps)" : ""));
-  }
+  const std::string problem = aircraft::flap_setting_problem(aircraft, flaps_deg);
+  if (!problem.empty()) throw CLI::ValidationError("--flaps", problem);
 }
 
 void set_swept(TrimTarget& t, const std::string& variable, double v) {

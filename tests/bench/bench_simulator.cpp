@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -56,11 +57,11 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
     sim.engage();
     for (const Event& e : events_between(sc, -1.0, 0.0)) sim.apply(e);
     bench.ResumeTiming();
-    // Frame times as aeroworks run makes them: k / rate_hz, events since the last frame.
-    for (long k = 0;
-         static_cast<double>(k) / sc.rate_hz < sc.duration_s - 1e-9 && !sim.last().frozen; ++k) {
-      const double t = static_cast<double>(k) / sc.rate_hz;
-      const double t_before = k == 0 ? 0.0 : static_cast<double>(k - 1) / sc.rate_hz;
+    // Frame times as aeroworks run makes them, each frame taking the events since the last.
+    const std::int64_t scenario_frames = frame_count(sc.duration_s, sc.rate_hz);
+    for (std::int64_t k = 0; k < scenario_frames && !sim.last().frozen; ++k) {
+      const double t = frame_start_s(k, sc.rate_hz);
+      const double t_before = k == 0 ? 0.0 : frame_start_s(k - 1, sc.rate_hz);
       const aw::aircraft::ControlInputs controls = controls_at(sc, t);
       for (const Event& e : events_between(sc, t_before, t)) sim.apply(e);
       const aw::aircraft::IntegratorStats before = sim.integrator_stats();
