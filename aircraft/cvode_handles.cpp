@@ -6,6 +6,8 @@
 
 #include <cstdlib>
 
+#include "aircraft/serial_vector.hpp"
+
 namespace aw::aircraft {
 
 int check(int rc, const char* call, FlagName flag_name) {
@@ -53,7 +55,8 @@ SunContext make_context() {
 }
 
 SunVector make_serial_vector(sunindextype length, SUNContext context) {
-  return SunVector(check_ptr(N_VNew_Serial(length, context), "N_VNew_Serial"));
+  return SunVector(
+      use_compiled_kernels(check_ptr(N_VNew_Serial(length, context), "N_VNew_Serial")));
 }
 
 }  // namespace aw::aircraft

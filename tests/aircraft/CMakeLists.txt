@@ -7,5 +7,5 @@ aw_add_test_suite(aircraft
     test_tables.cpp test_aerodynamics.cpp test_airframe.cpp test_propulsion.cpp
     test_controls.cpp test_landing_gear.cpp test_flight.cpp
     test_modes.cpp test_modes_reduction.cpp test_newton_solver.cpp test_trim.cpp
-    test_dense_lu.cpp
+    test_dense_lu.cpp test_serial_vector.cpp
   DEPS aeroworks::aircraft)
