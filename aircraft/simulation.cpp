@@ -1,11 +1,13 @@
 #include "aircraft/simulation.hpp"
 
 #include <cvode/cvode_ls.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -42,6 +44,13 @@ constexpr int adams_max_order = 6;
 // times the cost of a whole frame (bench_simulator, cruise: p99 31 us with 51, 8 us with
 // 1000).
 constexpr long bdf_jacobian_steps = 1000;
+
+// BDF: a restart (CVodeReInit) makes CVODE ask for a new Jacobian at its first step. The
+// state is the one the last Jacobian was taken near, and the first steps after a restart
+// are short, where Newton's matrix I - gamma J hardly depends on J; so the first Jacobian
+// after a restart is the last one computed, if it is at most this old. Should Newton then
+// fail to converge, CVODE asks again and gets a fresh one.
+constexpr double jacobian_reuse_age_s = 1.0;
 
 // IntegrationMethod::automatic: how far above the root-watch band (event_guard_m) the CG
 // must be before Adams takes over from BDF.
@@ -92,6 +101,50 @@ struct Simulation::Callbacks {
       sim->model_error_ = "unknown exception in the right-hand side";
     }
     return -1;
+  }
+
+  // BDF's Jacobian of the right-hand side by forward differences, one column a state,
+  // with CVODE's own increments (cvLsDenseDQJac: sqrt(unit roundoff) relative, with a
+  // floor from the step size and the derivative's norm); or, first after a restart, the
+  // one kept from before it (offer_kept_jacobian).
+  static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user,
+                      N_Vector f_perturbed, N_Vector weights, N_Vector /*tmp3*/) {
+    auto* sim = static_cast<Simulation*>(user);
+    const auto n = static_cast<std::size_t>(N_VGetLength(y));
+    const std::span<double> j_data(SUNDenseMatrix_Data(jac), n * n);
+    if (sim->reuse_jacobian_ && sim->jacobian_.size() == j_data.size()) {
+      sim->reuse_jacobian_ = false;
+      ++sim->jacobians_reused_;
+      std::copy(sim->jacobian_.begin(), sim->jacobian_.end(), j_data.begin());
+      return 0;
+    }
+    sim->reuse_jacobian_ = false;
+    void* mem = sim->cvode_.get();
+    double h = 0.0;
+    if (CVodeGetErrWeights(mem, weights) < 0 || CVodeGetCurrentStep(mem, &h) < 0) return -1;
+    constexpr double roundoff = std::numeric_limits<double>::epsilon();
+    const double sqrt_roundoff = std::sqrt(roundoff);
+    const double f_norm = N_VWrmsNorm(fy, weights);
+    const double min_increment =
+        f_norm != 0.0 ? 1000.0 * std::abs(h) * roundoff * static_cast<double>(n) * f_norm : 1.0;
+    const std::span<double> x = span_of(y);
+    const std::span<const double> w = span_of(weights);
+    const std::span<const double> f0 = span_of(fy);
+    const std::span<const double> f1 = span_of(f_perturbed);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x_k = x[k];
+      const double increment = std::max(sqrt_roundoff * std::abs(x_k), min_increment / w[k]);
+      x[k] = x_k + increment;
+      const int rc = rhs(t, y, f_perturbed, user);
+      x[k] = x_k;
+      if (rc != 0) return rc;
+      const double inverse = 1.0 / increment;
+      for (std::size_t i = 0; i < n; ++i) j_data[k * n + i] = (f1[i] - f0[i]) * inverse;
+    }
+    sim->jacobian_.assign(j_data.begin(), j_data.end());
+    sim->jacobian_t_s_ = t;
+    sim->jacobian_valid_ = true;
+    return 0;
   }
 
   static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
@@ -178,6 +231,7 @@ CvodeMemory Simulation::make_integrator(bool adams) {
     linear_solver_ = make_dense_lu_solver(n, context_.get());
     check(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
     check(CVodeSetJacEvalFrequency(mem, bdf_jacobian_steps), "CVodeSetJacEvalFrequency");
+    check(CVodeSetJacFn(mem, &Callbacks::jacobian), "CVodeSetJacFn");
   }
   return cvode;
 }
@@ -193,6 +247,7 @@ void Simulation::use_method(bool adams) {
                       roots_watched_ ? &Callbacks::roots : nullptr),
         "CVodeRootInit");
   check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
+  offer_kept_jacobian();
   ++method_switches_;
 }
 
@@ -252,6 +307,7 @@ void Simulation::set_state(double t_s, const RigidBodyState& state,
   t_ = t_s;
   body_ = s;
   impacted_ = false;
+  jacobian_valid_ = false;  // a new trajectory
   restart();
 }
 
@@ -260,7 +316,11 @@ IntegratorStats Simulation::solver_counts() const {
   void* mem = cvode_.get();
   check(CVodeGetNumSteps(mem, &s.steps), "CVodeGetNumSteps");
   check(CVodeGetNumRhsEvals(mem, &s.rhs_evaluations), "CVodeGetNumRhsEvals");
-  if (!adams_) check(CVodeGetNumJacEvals(mem, &s.jacobian_evaluations), "CVodeGetNumJacEvals");
+  // CVodeReInit zeroes the integrator's counters, the linear solver's only at the first
+  // step after it: until then its Jacobian count is the one already added up.
+  if (!adams_ && s.steps > 0) {
+    check(CVodeGetNumJacEvals(mem, &s.jacobian_evaluations), "CVodeGetNumJacEvals");
+  }
   check(CVodeGetNumLinSolvSetups(mem, &s.linear_solver_setups), "CVodeGetNumLinSolvSetups");
   check(CVodeGetNumErrTestFails(mem, &s.error_test_failures), "CVodeGetNumErrTestFails");
   return s;
@@ -269,8 +329,14 @@ IntegratorStats Simulation::solver_counts() const {
 void Simulation::restart() {
   add_solver_counts(before_reinit_, solver_counts());
   check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
+  offer_kept_jacobian();
   roots_at_end_valid_ = false;
   ++reinits_;
+}
+
+void Simulation::offer_kept_jacobian() {
+  reuse_jacobian_ =
+      !adams_ && jacobian_valid_ && std::abs(t_ - jacobian_t_s_) <= jacobian_reuse_age_s;
 }
 
 void Simulation::copy_out_of_solver() {
@@ -470,6 +536,9 @@ IntegratorStats Simulation::stats() const {
   s.method_switches = method_switches_;
   s.reinits = reinits_;
   s.root_returns = root_returns_;
+  s.jacobians_reused = jacobians_reused_;
+  // CVODE counts every call of the Jacobian function, the kept ones among them.
+  s.jacobian_evaluations -= jacobians_reused_;
   return s;
 }
 

@@ -99,8 +99,9 @@ struct EnvironmentSettings {
 
 struct IntegratorStats {
   long steps = 0;
-  long rhs_evaluations = 0;  // excluding those of difference-quotient Jacobians
-  long jacobian_evaluations = 0;
+  long rhs_evaluations = 0;       // excluding those of difference-quotient Jacobians
+  long jacobian_evaluations = 0;  // difference-quotient Jacobians computed (BDF)
+  long jacobians_reused = 0;      // restarts that began with the last Jacobian (BDF)
   long linear_solver_setups = 0;  // Newton matrix factorisations (BDF)
   long error_test_failures = 0;
   long reinits = 0;  // restarts at control changes, turbulence updates and events
@@ -166,7 +167,10 @@ class Simulation {
   struct Callbacks;
 
  private:
+  // Restarts the integrator at t_ from the current state (CVodeReInit).
   void restart();
+  // Whether the Jacobian CVODE asks for first after a restart may be the kept one.
+  void offer_kept_jacobian();
   // A CVODE memory for Adams (fixed point) or BDF (dense Newton), with its solvers.
   CvodeMemory make_integrator(bool adams);
   // IntegrationMethod::automatic: continues with Adams or BDF from the current state.
@@ -218,6 +222,12 @@ class Simulation {
   bool roots_at_end_valid_ = false;
   std::string model_error_;  // set by a callback that caught an exception
   std::vector<int> roots_found_;
+  // BDF's last difference-quotient Jacobian (column-major), kept for the next restart.
+  std::vector<double> jacobian_;
+  double jacobian_t_s_ = 0.0;
+  bool jacobian_valid_ = false;  // for the current state's trajectory
+  bool reuse_jacobian_ = false;  // the next Jacobian CVODE asks for is the kept one
+  long jacobians_reused_ = 0;
 
   // Declared so that CVODE's memory is freed first and the context last.
   SunContext context_;

@@ -671,6 +671,7 @@ int run(const RunOptions& o) {
   s["integrator"] = {{"steps", stats.steps},
                      {"rhs_evaluations", stats.rhs_evaluations},
                      {"jacobian_evaluations", stats.jacobian_evaluations},
+                     {"jacobians_reused", stats.jacobians_reused},
                      {"restarts", stats.reinits},
                      {"method_switches", stats.method_switches}};
   s["timing"] = {{"compute", timing_json(summarize(compute_s))},

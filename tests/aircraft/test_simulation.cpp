@@ -599,3 +599,65 @@ TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped osc
     CHECK(worst < 1e-7);
   }
 }
+
+TEST_CASE("BDF starts each restart with the Jacobian it last computed, while that is recent") {
+  // The stiff spring-damper of the last test (100 rad/s, zeta 0.2) under BDF, restarted
+  // every 4 frames. Its exact solution is followed as closely as without restarts, and
+  // the Jacobian is computed once, at the start: a Jacobian of the wrong difference
+  // quotients would fail Newton's convergence test and bring fresh ones.
+  constexpr double k = 5e6;
+  constexpr double m = 500.0;
+  constexpr double h0 = 100.0;
+  const double omega = std::sqrt(k / m);
+  const double zeta = 0.2;
+  class Spring : public ForceModel {
+   public:
+    explicit Spring(double damping) : c_(damping) {}
+    Wrench evaluate(const FlightCondition& f, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      const double down = k * (f.height_agl_m - h0) - c_ * f.v_ned_mps.z();
+      Wrench w;
+      w.force_b_n = f.r_nb.transpose() * Eigen::Vector3d(0.0, 0.0, down);
+      return w;
+    }
+
+   private:
+    double c_;
+  };
+  const double h_eq = h0 - m * 9.80665 / k;
+  const double y0 = 0.05;
+  const double omega_d = omega * std::sqrt(1.0 - zeta * zeta);
+  AircraftParams p = body(EarthModel::flat, asymmetric);
+  p.mass.mass_kg = m;
+  p.integrator.method = IntegrationMethod::bdf;
+  Simulation sim(p, std::make_shared<Spring>(2.0 * zeta * omega * m), at_height(h_eq + y0));
+  const IntegratorStats start = sim.stats();
+  double worst = 0.0;
+  for (int i = 1; i <= 33; ++i) {
+    const double t = i * frame_s;
+    sim.advance_to(t, {});
+    const double y = y0 * std::exp(-zeta * omega * t) *
+                     (std::cos(omega_d * t) + zeta * omega / omega_d * std::sin(omega_d * t));
+    worst = std::max(worst, std::abs(sim.state().height_agl_m - h_eq - y));
+    if (i % 4 == 0 && i <= 32) sim.set_environment({});  // restarts the integrator
+  }
+  CHECK(worst < 1e-7);
+  const IntegratorStats restarted = sim.stats();
+  CHECK(restarted.reinits - start.reinits == 8);
+  CHECK(restarted.jacobians_reused - start.jacobians_reused == 8);
+  CHECK(restarted.jacobian_evaluations - start.jacobian_evaluations == 1);
+
+  // A Jacobian more than a second old is computed afresh after a restart...
+  sim.advance_to(3.0, {});
+  const IntegratorStats later = sim.stats();
+  sim.set_environment({});
+  sim.advance_to(3.0 + frame_s, {});
+  CHECK(sim.stats().jacobians_reused == later.jacobians_reused);
+  CHECK(sim.stats().jacobian_evaluations == later.jacobian_evaluations + 1);
+  // ...and so is one for a new state, however recent the last.
+  const IntegratorStats fresh = sim.stats();
+  sim.set_state(3.0 + frame_s, sim.rigid_body_state(), {});
+  sim.advance_to(3.0 + 2.0 * frame_s, {});
+  CHECK(sim.stats().jacobians_reused == fresh.jacobians_reused);
+  CHECK(sim.stats().jacobian_evaluations == fresh.jacobian_evaluations + 1);
+}

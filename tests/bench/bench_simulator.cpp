@@ -13,7 +13,8 @@
 // of frames over 20 us), mean_us (mean wall time per frame), heavy_pct (the share of
 // frames whose integration took more than two steps or a Jacobian: what the integrator,
 // not the host, makes slow; it does not move with the load), and per run the
-// integrator's steps, restarts and Jacobian evaluations.
+// integrator's steps, restarts, Jacobian evaluations (those computed; a restart that began
+// with the last one is not one).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
