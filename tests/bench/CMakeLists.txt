@@ -20,3 +20,8 @@ aw_add_benchmark(bench_cueing SOURCES bench_cueing.cpp DEPS aeroworks::cueing)
 target_compile_definitions(bench_cueing PRIVATE AW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 aw_add_benchmark(bench_dds SOURCES bench_dds.cpp DEPS aeroworks::comms_dds)
 aw_add_benchmark(bench_simulator SOURCES bench_simulator.cpp DEPS aeroworks::app)
+# Not a Google Benchmark: a table of a scenario's heaviest frames.
+add_executable(frame_profile frame_profile.cpp)
+target_link_libraries(frame_profile PRIVATE aeroworks::app)
+target_include_directories(frame_profile PRIVATE "${PROJECT_SOURCE_DIR}")
+aw_target_warnings(frame_profile)

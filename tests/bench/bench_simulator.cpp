@@ -18,7 +18,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -26,6 +25,7 @@
 
 #include "apps/scenario.hpp"
 #include "apps/simulator.hpp"
+#include "tests/bench/scenario_frames.hpp"
 
 namespace {
 
@@ -54,29 +54,11 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
   for (auto _ : bench) {
     bench.PauseTiming();
     Simulator sim(setup);  // the initial trim is not part of a frame
-    const Scenario& sc = sim.setup().scenario;
-    sim.engage();
-    for (const Event& e : events_between(sc, -1.0, 0.0)) sim.apply(e);
     bench.ResumeTiming();
-    // Frame times as aeroworks run makes them, each frame taking the events since the last.
-    const std::int64_t scenario_frames = frame_count(sc.duration_s, sc.rate_hz);
-    for (std::int64_t k = 0; k < scenario_frames && !sim.last().frozen; ++k) {
-      const double t = frame_start_s(k, sc.rate_hz);
-      const double t_before = k == 0 ? 0.0 : frame_start_s(k - 1, sc.rate_hz);
-      const aw::aircraft::ControlInputs controls = controls_at(sc, t);
-      for (const Event& e : events_between(sc, t_before, t)) sim.apply(e);
-      const aw::aircraft::IntegratorStats before = sim.integrator_stats();
-      const auto start = std::chrono::steady_clock::now();
-      benchmark::DoNotOptimize(sim.frame(controls));
-      frame_s.push_back(
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      const aw::aircraft::IntegratorStats after = sim.integrator_stats();
-      if (after.steps - before.steps > 2 ||
-          after.jacobian_evaluations > before.jacobian_evaluations) {
-        ++heavy;
-      }
-      ++frames;
-    }
+    frames += aw::bench::run_frames(sim, [&](const aw::bench::FrameCost& f) {
+      frame_s.push_back(f.wall_s);
+      if (f.work.steps > 2 || f.work.jacobian_evaluations > 0) ++heavy;
+    });
     restarts += sim.integrator_stats().reinits;
     steps += sim.integrator_stats().steps;
     jacobians += sim.integrator_stats().jacobian_evaluations;
