@@ -111,11 +111,15 @@ sunrealtype weighted_l2_norm(N_Vector x, N_Vector w) {
   return std::sqrt(weighted_square_sum(x, w));
 }
 
+// From the first element, as SUNDIALS' own: a NaN there is the result.
 sunrealtype minimum(N_Vector x) {
   const sunrealtype* xd = data(x);
   const std::size_t n = length(x);
-  sunrealtype m = std::numeric_limits<sunrealtype>::max();  // SUNDIALS' BIG_REAL
-  for (std::size_t i = 0; i < n; ++i) m = std::min(m, xd[i]);
+  if (n == 0) return std::numeric_limits<sunrealtype>::max();  // SUNDIALS' BIG_REAL
+  sunrealtype m = xd[0];
+  for (std::size_t i = 1; i < n; ++i) {
+    if (xd[i] < m) m = xd[i];
+  }
   return m;
 }
 

@@ -7,11 +7,13 @@
 // instructions for a linear sum of 18 values: unoptimised code, every loop variable
 // kept in memory. With the kernels below, the frames of the rough-runway take-off
 // (vibrations.yaml, 40 Hz) take 22 % fewer instructions (callgrind: 626 M -> 486 M over
-// three runs of its 1800 frames), on the same steps.
+// three runs of its 1800 frames).
 //
 // use_compiled_kernels() points a serial vector's operations at plain loops over its
 // contiguous array, compiled with the project: the same content, the same results up to
-// rounding, and the same aliasing rules (the output may be any of the inputs). Clones
+// rounding, and the same aliasing rules (the output may be any of the inputs). Some sums
+// are grouped differently from SUNDIALS' special cases (a x + b y where it computes
+// c (x - y)), so an integration's path can move by its rounding. Clones
 // copy the table, so the vectors CVODE and KINSOL make from it use the kernels too. The
 // rarely used operations (masks, constraint tests, quotients) keep SUNDIALS' own.
 #pragma once

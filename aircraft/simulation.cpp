@@ -45,11 +45,14 @@ constexpr int adams_max_order = 6;
 // 1000).
 constexpr long bdf_jacobian_steps = 1000;
 
-// BDF: a restart (CVodeReInit) makes CVODE ask for a new Jacobian at its first step. The
-// state is the one the last Jacobian was taken near, and the first steps after a restart
-// are short, where Newton's matrix I - gamma J hardly depends on J; so the first Jacobian
-// after a restart is the last one computed, if it is at most this old. Should Newton then
-// fail to converge, CVODE asks again and gets a fresh one.
+// BDF: a restart (CVodeReInit) makes CVODE ask for a new Jacobian at its first step,
+// though the state is the one the last Jacobian was taken near. So the first Jacobian
+// after a restart is the last one computed, if it is at most this old. Where the restart
+// is a contact's event, the kept one still has (or lacks) that contact's terms; if Newton
+// then fails to converge, CVODE shortens the step by 4 and asks again, and every retry of
+// a first step gets a fresh one. Measured on the rough-runway take-off (vibrations.yaml):
+// 10 Jacobians computed instead of 31, with 4262 steps instead of 4296 and 139 error-test
+// failures instead of 155.
 constexpr double jacobian_reuse_age_s = 1.0;
 
 // IntegrationMethod::automatic: how far above the root-watch band (event_guard_m) the CG
@@ -316,8 +319,9 @@ IntegratorStats Simulation::solver_counts() const {
   void* mem = cvode_.get();
   check(CVodeGetNumSteps(mem, &s.steps), "CVodeGetNumSteps");
   check(CVodeGetNumRhsEvals(mem, &s.rhs_evaluations), "CVodeGetNumRhsEvals");
-  // CVodeReInit zeroes the integrator's counters, the linear solver's only at the first
-  // step after it: until then its Jacobian count is the one already added up.
+  // CVodeReInit zeroes the integrator's counters, the linear solver's only when CVode is
+  // next called: until a step is taken its Jacobian count is taken as the one already
+  // added up (a first step that failed with an exception goes uncounted).
   if (!adams_ && s.steps > 0) {
     check(CVodeGetNumJacEvals(mem, &s.jacobian_evaluations), "CVodeGetNumJacEvals");
   }

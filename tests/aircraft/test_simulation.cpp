@@ -602,9 +602,9 @@ TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped osc
 
 TEST_CASE("BDF starts each restart with the Jacobian it last computed, while that is recent") {
   // The stiff spring-damper of the last test (100 rad/s, zeta 0.2) under BDF, restarted
-  // every 4 frames. Its exact solution is followed as closely as without restarts, and
-  // the Jacobian is computed once, at the start: a Jacobian of the wrong difference
-  // quotients would fail Newton's convergence test and bring fresh ones.
+  // every 4 frames. Its exact solution is followed to the same 1e-7, and the Jacobian is
+  // computed once, at the start: a Jacobian of the wrong difference quotients would fail
+  // Newton's convergence test and bring fresh ones.
   constexpr double k = 5e6;
   constexpr double m = 500.0;
   constexpr double h0 = 100.0;
@@ -646,10 +646,12 @@ TEST_CASE("BDF starts each restart with the Jacobian it last computed, while tha
   CHECK(restarted.reinits - start.reinits == 8);
   CHECK(restarted.jacobians_reused - start.jacobians_reused == 8);
   CHECK(restarted.jacobian_evaluations - start.jacobian_evaluations == 1);
-
   // A Jacobian more than a second old is computed afresh after a restart...
+  sim.advance_to(1.9, {});
+  const IntegratorStats settled = sim.stats();
   sim.advance_to(3.0, {});
   const IntegratorStats later = sim.stats();
+  REQUIRE(later.jacobian_evaluations == settled.jacobian_evaluations);  // none after 1.9 s
   sim.set_environment({});
   sim.advance_to(3.0 + frame_s, {});
   CHECK(sim.stats().jacobians_reused == later.jacobians_reused);
@@ -660,4 +662,11 @@ TEST_CASE("BDF starts each restart with the Jacobian it last computed, while tha
   sim.advance_to(3.0 + 2.0 * frame_s, {});
   CHECK(sim.stats().jacobians_reused == fresh.jacobians_reused);
   CHECK(sim.stats().jacobian_evaluations == fresh.jacobian_evaluations + 1);
+  // Restarts in a row count nothing twice (CVODE zeroes its Jacobian count only at the
+  // next call).
+  const IntegratorStats before_restarts = sim.stats();
+  sim.set_environment({});
+  sim.set_environment({});
+  CHECK(sim.stats().jacobian_evaluations == before_restarts.jacobian_evaluations);
+  CHECK(sim.stats().steps == before_restarts.steps);
 }

@@ -53,7 +53,8 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
   long heavy = 0;
   for (auto _ : bench) {
     bench.PauseTiming();
-    Simulator sim(setup);  // the initial trim is not part of a frame
+    Simulator sim(setup);  // the initial trim and the engage are not part of a frame
+    aw::bench::start_scenario(sim);
     bench.ResumeTiming();
     frames += aw::bench::run_frames(sim, [&](const aw::bench::FrameCost& f) {
       frame_s.push_back(f.wall_s);

@@ -4,7 +4,7 @@
 //
 //   ./build/release/tests/bench/frame_profile data/scenarios/landing.yaml [rate_hz] [top]
 //
-// prints the `top` (default 20) frames of the scenario (at its own rate, or rate_hz)
+// prints the `top` (default 20) frames of the scenario (at its own rate, or rate_hz > 0)
 // with the most wall time, each with its start time, steps, right-hand sides, Jacobians
 // computed and reused, Newton matrix setups, error-test failures, restarts and root
 // returns; then the number of frames the integrator makes heavy (more than two steps or
@@ -28,11 +28,16 @@ int main(int argc, char** argv) {
   }
   try {
     aw::apps::Scenario scenario = aw::apps::load_scenario(argv[1]);
-    if (argc > 2) scenario.rate_hz = std::stod(argv[2]);
+    if (argc > 2 && std::stod(argv[2]) > 0.0) scenario.rate_hz = std::stod(argv[2]);
     const std::size_t top = argc > 3 ? std::stoul(argv[3]) : 20;
     aw::apps::Simulator sim(aw::apps::load_run_setup(scenario));
+    aw::bench::start_scenario(sim);
     std::vector<aw::bench::FrameCost> frames;
     aw::bench::run_frames(sim, [&](const aw::bench::FrameCost& f) { frames.push_back(f); });
+    if (frames.empty()) {
+      std::printf("no frames\n");
+      return 0;
+    }
     const auto heavy = std::count_if(frames.begin(), frames.end(), [](const auto& f) {
       return f.work.steps > 2 || f.work.jacobian_evaluations > 0;
     });
@@ -40,11 +45,11 @@ int main(int argc, char** argv) {
         std::count_if(frames.begin(), frames.end(), [](const auto& f) { return f.wall_s > 20e-6; });
     std::sort(frames.begin(), frames.end(),
               [](const auto& a, const auto& b) { return a.wall_s > b.wall_s; });
-    std::printf("%9s %9s %6s %5s %5s %6s %6s %6s %8s %5s\n", "t_s", "wall_us", "steps", "rhs",
+    std::printf("%9s %9s %6s %5s %5s %6s %6s %7s %8s %5s\n", "t_s", "wall_us", "steps", "rhs",
                 "jac", "reused", "setups", "errfail", "restarts", "roots");
     for (std::size_t i = 0; i < std::min(top, frames.size()); ++i) {
       const auto& f = frames[i];
-      std::printf("%9.3f %9.1f %6ld %5ld %5ld %6ld %6ld %6ld %8ld %5ld\n", f.t_s, f.wall_s * 1e6,
+      std::printf("%9.3f %9.1f %6ld %5ld %5ld %6ld %6ld %7ld %8ld %5ld\n", f.t_s, f.wall_s * 1e6,
                   f.work.steps, f.work.rhs_evaluations, f.work.jacobian_evaluations,
                   f.work.jacobians_reused, f.work.linear_solver_setups, f.work.error_test_failures,
                   f.work.reinits, f.work.root_returns);

@@ -1,7 +1,6 @@
 // A scenario's frames through apps::Simulator::frame, as `aeroworks run --fast` makes
 // them: the scenario's controls sampled at each frame's start, its events since the
-// last frame applied before it, the initial trim and engage outside the timing. Shared
-// by bench_simulator and frame_profile.
+// last frame applied before it. Shared by bench_simulator and frame_profile.
 #pragma once
 
 #include <chrono>
@@ -37,13 +36,18 @@ inline aircraft::IntegratorStats difference(const aircraft::IntegratorStats& aft
   return d;
 }
 
-// Runs `sim` (new, not yet engaged) through its scenario, calling on_frame(FrameCost)
-// after each frame; stops early at a frozen state. Returns the frames run.
+// Engages a new simulator and applies its scenario's events at t <= 0, as the run does
+// before its first frame.
+inline void start_scenario(apps::Simulator& sim) {
+  sim.engage();
+  for (const apps::Event& e : apps::events_between(sim.setup().scenario, -1.0, 0.0)) sim.apply(e);
+}
+
+// Runs `sim` (started) through its scenario, calling on_frame(FrameCost) after each
+// frame; stops early at a frozen state. Returns the frames run.
 template <class OnFrame>
 std::int64_t run_frames(apps::Simulator& sim, OnFrame&& on_frame) {
   const apps::Scenario& sc = sim.setup().scenario;
-  sim.engage();
-  for (const apps::Event& e : apps::events_between(sc, -1.0, 0.0)) sim.apply(e);
   const std::int64_t frames = apps::frame_count(sc.duration_s, sc.rate_hz);
   std::int64_t k = 0;
   for (; k < frames && !sim.last().frozen; ++k) {
