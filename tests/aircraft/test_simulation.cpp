@@ -556,18 +556,24 @@ TEST_CASE("an aircraft in turbulence gets rotational gusts and BDF flies it with
   CHECK(bare.environment().gust_rate_b_radps.isZero(0.0));
 }
 
-TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped oscillator") {
-  // F_down = k (h - h0) - c v_down on a level body: m y'' + c y' + k y = 0 for
-  // y = h - h_eq, h_eq = h0 - m g / k, with the closed form of a damped oscillator.
-  constexpr double k = 5e6;
-  constexpr double m = 500.0;
-  constexpr double h0 = 100.0;
-  const double omega = std::sqrt(k / m);  // 100 rad/s
-  const double zeta = 0.2;
-  const double c = 2.0 * zeta * omega * m;
-  class Spring : public ForceModel {
+namespace {
+
+// A level body on a stiff spring-damper, F_down = k (h - h0) - c v_down:
+// m y'' + c y' + k y = 0 for y = h - h_eq, h_eq = h0 - m g / k, at 100 rad/s and damping
+// ratio 0.2, released from y0 at rest; its closed form is a damped oscillation.
+struct DampedSpring {
+  static constexpr double k = 5e6;
+  static constexpr double m = 500.0;
+  static constexpr double h0 = 100.0;
+  static constexpr double zeta = 0.2;
+  static constexpr double y0 = 0.05;
+  const double omega = std::sqrt(k / m);
+  const double omega_d = omega * std::sqrt(1.0 - zeta * zeta);
+  const double h_eq = h0 - m * 9.80665 / k;
+
+  class Force : public ForceModel {
    public:
-    explicit Spring(double damping) : c_(damping) {}
+    explicit Force(double damping) : c_(damping) {}
     Wrench evaluate(const FlightCondition& f, const ControlInputs&, std::span<const double>,
                     std::span<double>) const override {
       const double down = k * (f.height_agl_m - h0) - c_ * f.v_ned_mps.z();
@@ -579,66 +585,49 @@ TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped osc
    private:
     double c_;
   };
-  const double h_eq = h0 - m * 9.80665 / k;
-  const double y0 = 0.05;
-  const double omega_d = omega * std::sqrt(1.0 - zeta * zeta);
-  for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
-    CAPTURE(static_cast<int>(method));
+
+  Simulation simulation(IntegrationMethod method) const {
     AircraftParams p = body(EarthModel::flat, asymmetric);
     p.mass.mass_kg = m;
     p.integrator.method = method;
-    Simulation sim(p, std::make_shared<Spring>(c), at_height(h_eq + y0));
+    return Simulation(p, std::make_shared<Force>(2.0 * zeta * omega * m), at_height(h_eq + y0));
+  }
+  // The closed form's error in the simulation's height at its time t_s.
+  double error_m(const Simulation& sim, double t_s) const {
+    const double y = y0 * std::exp(-zeta * omega * t_s) *
+                     (std::cos(omega_d * t_s) + zeta * omega / omega_d * std::sin(omega_d * t_s));
+    return std::abs(sim.state().height_agl_m - h_eq - y);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped oscillator") {
+  const DampedSpring spring;
+  for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
+    CAPTURE(static_cast<int>(method));
+    Simulation sim = spring.simulation(method);
     double worst = 0.0;
     for (int i = 1; i <= 20; ++i) {
-      const double t = i * frame_s;
-      sim.advance_to(t, {});
-      const double y = y0 * std::exp(-zeta * omega * t) *
-                       (std::cos(omega_d * t) + zeta * omega / omega_d * std::sin(omega_d * t));
-      worst = std::max(worst, std::abs(sim.state().height_agl_m - h_eq - y));
+      sim.advance_to(i * frame_s, {});
+      worst = std::max(worst, spring.error_m(sim, i * frame_s));
     }
     CHECK(worst < 1e-7);
   }
 }
 
 TEST_CASE("BDF starts each restart with the Jacobian it last computed, while that is recent") {
-  // The stiff spring-damper of the last test (100 rad/s, zeta 0.2) under BDF, restarted
-  // every 4 frames. Its exact solution is followed to the same 1e-7, and the Jacobian is
-  // computed once, at the start: a Jacobian of the wrong difference quotients would fail
-  // Newton's convergence test and bring fresh ones.
-  constexpr double k = 5e6;
-  constexpr double m = 500.0;
-  constexpr double h0 = 100.0;
-  const double omega = std::sqrt(k / m);
-  const double zeta = 0.2;
-  class Spring : public ForceModel {
-   public:
-    explicit Spring(double damping) : c_(damping) {}
-    Wrench evaluate(const FlightCondition& f, const ControlInputs&, std::span<const double>,
-                    std::span<double>) const override {
-      const double down = k * (f.height_agl_m - h0) - c_ * f.v_ned_mps.z();
-      Wrench w;
-      w.force_b_n = f.r_nb.transpose() * Eigen::Vector3d(0.0, 0.0, down);
-      return w;
-    }
-
-   private:
-    double c_;
-  };
-  const double h_eq = h0 - m * 9.80665 / k;
-  const double y0 = 0.05;
-  const double omega_d = omega * std::sqrt(1.0 - zeta * zeta);
-  AircraftParams p = body(EarthModel::flat, asymmetric);
-  p.mass.mass_kg = m;
-  p.integrator.method = IntegrationMethod::bdf;
-  Simulation sim(p, std::make_shared<Spring>(2.0 * zeta * omega * m), at_height(h_eq + y0));
+  // The stiff spring-damper under BDF, restarted every 4 frames. Its exact solution is
+  // followed to the same 1e-7, and the Jacobian is computed once, at the start: a
+  // Jacobian of the wrong difference quotients would fail Newton's convergence test and
+  // bring fresh ones.
+  const DampedSpring spring;
+  Simulation sim = spring.simulation(IntegrationMethod::bdf);
   const IntegratorStats start = sim.stats();
   double worst = 0.0;
   for (int i = 1; i <= 33; ++i) {
-    const double t = i * frame_s;
-    sim.advance_to(t, {});
-    const double y = y0 * std::exp(-zeta * omega * t) *
-                     (std::cos(omega_d * t) + zeta * omega / omega_d * std::sin(omega_d * t));
-    worst = std::max(worst, std::abs(sim.state().height_agl_m - h_eq - y));
+    sim.advance_to(i * frame_s, {});
+    worst = std::max(worst, spring.error_m(sim, i * frame_s));
     if (i % 4 == 0 && i <= 32) sim.set_environment({});  // restarts the integrator
   }
   CHECK(worst < 1e-7);
