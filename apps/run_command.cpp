@@ -243,6 +243,11 @@ int run(const RunOptions& o) {
                                "real servos move in real time: --fast would send "
                                "them the whole run in a moment");
   }
+  if (o.source == "dds-motion" && o.fast) {
+    throw CLI::ValidationError("--source",
+                               "an outside simulator's cue comes in real time: --fast "
+                               "would run the whole scenario on its first samples");
+  }
   Scenario scenario = load_scenario(o.scenario);
   if (!o.aircraft.empty()) scenario.aircraft = o.aircraft;
   if (!o.washout.empty()) scenario.washout = o.washout;

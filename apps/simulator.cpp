@@ -222,7 +222,15 @@ void Simulator::pause() {
 
 void Simulator::resume() {
   paused_ = false;
-  supervisor_.resume();
+  if (!outside_paused_) supervisor_.resume();
+}
+
+void Simulator::input_restored() {
+  if (cue_from_outside_ && supervisor_.state() == MotionState::washing_out) {
+    washout_ = cueing::make_washout_state(setup_.washout);
+    washout_.started = true;  // in the steady state of the neutral cue
+  }
+  supervisor_.input_restored();
 }
 
 void Simulator::actuators_rest_at(const pf::Pose& head_request, const pf::Pose& pose,
@@ -274,6 +282,7 @@ const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
   out_.t_s = frame_start_s(frames_, setup_.scenario.rate_hz);  // this frame's end
 
   // 3. cue at the pilot's head
+  cue_from_outside_ = external.has_value();
   cueing::WashoutInput cue;
   if (external) {
     cue.f_head_b_mps2 = external->f_head_b_mps2;
@@ -289,7 +298,13 @@ const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
   out_.washout = cueing::washout_step(setup_.washout, washout_, cue);
   cueing::score_frame(vestibular_, setup_.washout.perception, scoring_, out_.washout);
 
-  // 5. supervisor: engage, hold, wash out, park
+  // 5. supervisor: engage, hold, wash out, park. The outside simulator's pause holds the
+  // platform as the run's own does (and its end resumes unless the run is paused too).
+  const bool outside_paused = external && external->paused;
+  if (outside_paused != outside_paused_) {
+    outside_paused_ = outside_paused;
+    if (!paused_) outside_paused ? supervisor_.pause() : supervisor_.resume();
+  }
   out_.head_request = supervisor_.step(out_.washout.pose, dt_);
 
   // 6. limits, on the platform-centre pose the head pose asks for

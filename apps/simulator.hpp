@@ -86,7 +86,11 @@ class Simulator {
   void engage() { supervisor_.engage(); }
   void park() { supervisor_.park(); }
   void input_lost() { supervisor_.input_lost(); }
-  void input_restored() { supervisor_.input_restored(); }
+  // The source is back: the platform blends back into the cue. An outside simulator's cue
+  // that was being washed out restarts the washout at rest in the neutral cue: through the
+  // loss the washout filtered the last sample held, and its state (a tilt, adapted filters)
+  // says nothing of the new one, whose first sample is then an onset from neutral.
+  void input_restored();
   // The actuators are known to rest at an earlier frame's command (the servos held the
   // last targets that reached them while their link was down): the head pose that frame
   // asked for, and the command the limiter made of it. The limiter goes on from there at
@@ -119,6 +123,8 @@ class Simulator {
   FrameOutput out_;
   std::int64_t frames_ = 0;  // frames computed: out_.t_s is where the next one starts
   bool paused_ = false;
+  bool outside_paused_ = false;    // the last frame's ExternalCue was paused
+  bool cue_from_outside_ = false;  // the last frame's cue was an ExternalCue
   bool frozen_ = false;
   std::string fault_;
 };

@@ -694,6 +694,21 @@ TEST_CASE("--serial with --fast is refused before the first frame") {
   CHECK_FALSE(std::filesystem::exists(dir / "log.csv"));
 }
 
+TEST_CASE("--source dds-motion with --fast is refused before the first frame") {
+  const auto dir = out_dir("dds-motion-fast");
+  const auto err = dir / "err.txt";
+  const int rc =
+      run_aeroworks((source / "data/scenarios/cruise.yaml").string() +
+                    " --fast --source dds-motion --out " + dir.string() + " 2>" + err.string());
+  CHECK(rc != 0);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  CHECK_MESSAGE(
+      text.find("--source: an outside simulator's cue comes in real time") != std::string::npos,
+      text);
+  CHECK_FALSE(std::filesystem::exists(dir / "log.csv"));
+}
+
 TEST_CASE("a serial port that cannot be opened is named with the reason, and the run goes on") {
   const auto dir = out_dir("no-serial");
   REQUIRE(run_aeroworks((source / "data/scenarios/cruise.yaml").string() +
@@ -731,11 +746,55 @@ TEST_CASE("an outside simulator's pause holds the platform and shows as paused")
       if (paused_frames == 1) x_at_pause = f.washout.pose.p_w_m.x();
       if (f.washout.pose.p_w_m.x() != x_at_pause) ++moved_while_paused;
       CHECK(f.paused);
+      CHECK(f.motion == aw::apps::MotionState::paused);  // the supervisor holds too
     } else if (f.paused) {
       ++paused_outside;
+    } else if (t > 3.1) {
+      CHECK(f.motion == aw::apps::MotionState::running);
     }
   }
   CHECK(paused_frames == 40);
   CHECK(moved_while_paused == 0);
   CHECK(paused_outside == 0);
+
+  // The run's own pause outlasting the outside one keeps the platform held.
+  sim.pause();
+  cue.paused = true;
+  sim.frame(aw::aircraft::ControlInputs{}, cue);
+  cue.paused = false;
+  CHECK(sim.frame(aw::aircraft::ControlInputs{}, cue).motion == aw::apps::MotionState::paused);
+  sim.resume();
+  CHECK(sim.frame(aw::aircraft::ControlInputs{}, cue).motion == aw::apps::MotionState::running);
+}
+
+TEST_CASE("an outside simulator back after a washout starts from the neutral cue") {
+  // A 2 m/s^2 surge from outside long enough to tilt the platform nose up; the source is
+  // lost (held, then washed out to neutral) and comes back decelerating at 2 m/s^2. The
+  // deceleration's cue is nose down from the first frame back: the held sample's tilt,
+  // kept by the washout through the loss, must not pitch the platform nose up first.
+  using aw::apps::ExternalCue;
+  using aw::apps::Simulator;
+  Simulator sim(
+      aw::apps::load_run_setup(aw::apps::load_scenario(source / "data/scenarios/cruise.yaml")));
+  sim.engage();
+  const double dt = sim.dt_s();
+  ExternalCue cue;
+  cue.f_head_b_mps2 = {2.0, 0.0, -aw::units::g0};
+  double pitch_before_loss = 0.0;
+  int k = 0;
+  for (; k * dt < 8.0; ++k) pitch_before_loss = sim.frame({}, cue).head_request.pitch_rad;
+  CHECK(pitch_before_loss > 1.0 * aw::units::deg);
+  sim.input_lost();
+  for (; k * dt < 12.0; ++k) sim.frame({}, cue);              // the last sample held meanwhile
+  CHECK(std::abs(sim.last().head_request.pitch_rad) < 1e-9);  // washed out to neutral
+  sim.input_restored();
+  cue.f_head_b_mps2 = {-2.0, 0.0, -aw::units::g0};
+  double highest = -1.0, lowest = 1.0;
+  for (; k * dt < 16.0; ++k) {
+    const double pitch = sim.frame({}, cue).head_request.pitch_rad;
+    highest = std::max(highest, pitch);
+    lowest = std::min(lowest, pitch);
+  }
+  CHECK(highest < 1e-9);
+  CHECK(lowest < -1.0 * aw::units::deg);
 }
