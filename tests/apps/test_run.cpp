@@ -723,18 +723,30 @@ TEST_CASE("a serial port that cannot be opened is named with the reason, and the
   CHECK(serial["connected_at_end"] == false);
 }
 
+namespace {
+
+// The cruise's setup with its cue from outside (as under --source dds-motion), engaged, and
+// a 2 m/s^2 surge onset to give it.
+struct OutsideCruise {
+  aw::apps::Simulator sim{
+      aw::apps::load_run_setup(aw::apps::load_scenario(source / "data/scenarios/cruise.yaml"))};
+  aw::apps::ExternalCue cue;
+  OutsideCruise() {
+    sim.engage();
+    cue.f_head_b_mps2 = {2.0, 0.0, -aw::units::g0};
+  }
+};
+
+}  // namespace
+
 TEST_CASE("an outside simulator's pause holds the platform and shows as paused") {
-  // The cruise's setup with its cue from outside: a 2 m/s^2 surge onset, paused from 4 to
-  // 5 s (after the 3 s rise from park). While paused the washout holds its output and the
-  // frame says paused, as the status line, the log and SimStatus then do.
-  using aw::apps::ExternalCue;
-  using aw::apps::Simulator;
-  Simulator sim(
-      aw::apps::load_run_setup(aw::apps::load_scenario(source / "data/scenarios/cruise.yaml")));
-  sim.engage();
+  // The surge paused from 4 to 5 s (after the 3 s rise from park). While paused the
+  // washout holds its output and the frame says paused, as the status line, the log and
+  // SimStatus then do.
+  OutsideCruise outside;
+  aw::apps::Simulator& sim = outside.sim;
+  aw::apps::ExternalCue& cue = outside.cue;
   const double dt = sim.dt_s();
-  ExternalCue cue;
-  cue.f_head_b_mps2 = {2.0, 0.0, -aw::units::g0};
   double x_at_pause = 0.0;
   int paused_frames = 0, moved_while_paused = 0, paused_outside = 0;
   for (int k = 0; k * dt < 6.0; ++k) {
@@ -772,14 +784,10 @@ TEST_CASE("an outside simulator back after a washout starts from the neutral cue
   // lost (held, then washed out to neutral) and comes back decelerating at 2 m/s^2. The
   // deceleration's cue is nose down from the first frame back: the held sample's tilt,
   // kept by the washout through the loss, must not pitch the platform nose up first.
-  using aw::apps::ExternalCue;
-  using aw::apps::Simulator;
-  Simulator sim(
-      aw::apps::load_run_setup(aw::apps::load_scenario(source / "data/scenarios/cruise.yaml")));
-  sim.engage();
+  OutsideCruise outside;
+  aw::apps::Simulator& sim = outside.sim;
+  aw::apps::ExternalCue& cue = outside.cue;
   const double dt = sim.dt_s();
-  ExternalCue cue;
-  cue.f_head_b_mps2 = {2.0, 0.0, -aw::units::g0};
   double pitch_before_loss = 0.0;
   int k = 0;
   for (; k * dt < 8.0; ++k) pitch_before_loss = sim.frame({}, cue).head_request.pitch_rad;
