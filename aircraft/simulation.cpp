@@ -115,13 +115,12 @@ struct Simulation::Callbacks {
     auto* sim = static_cast<Simulation*>(user);
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
     const std::span<double> j_data(SUNDenseMatrix_Data(jac), n * n);
-    if (sim->reuse_jacobian_ && sim->jacobian_.size() == j_data.size()) {
-      sim->reuse_jacobian_ = false;
+    const bool reuse = std::exchange(sim->reuse_jacobian_, false);
+    if (reuse) {
       ++sim->jacobians_reused_;
       std::copy(sim->jacobian_.begin(), sim->jacobian_.end(), j_data.begin());
       return 0;
     }
-    sim->reuse_jacobian_ = false;
     void* mem = sim->cvode_.get();
     double h = 0.0;
     if (CVodeGetErrWeights(mem, weights) < 0 || CVodeGetCurrentStep(mem, &h) < 0) return -1;
@@ -146,7 +145,6 @@ struct Simulation::Callbacks {
     }
     sim->jacobian_.assign(j_data.begin(), j_data.end());
     sim->jacobian_t_s_ = t;
-    sim->jacobian_valid_ = true;
     return 0;
   }
 
@@ -310,7 +308,7 @@ void Simulation::set_state(double t_s, const RigidBodyState& state,
   t_ = t_s;
   body_ = s;
   impacted_ = false;
-  jacobian_valid_ = false;  // a new trajectory
+  jacobian_.clear();  // a new trajectory: no Jacobian of it yet
   restart();
 }
 
@@ -340,7 +338,7 @@ void Simulation::restart() {
 
 void Simulation::offer_kept_jacobian() {
   reuse_jacobian_ =
-      !adams_ && jacobian_valid_ && std::abs(t_ - jacobian_t_s_) <= jacobian_reuse_age_s;
+      !adams_ && !jacobian_.empty() && std::abs(t_ - jacobian_t_s_) <= jacobian_reuse_age_s;
 }
 
 void Simulation::copy_out_of_solver() {

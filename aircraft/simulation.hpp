@@ -222,10 +222,10 @@ class Simulation {
   bool roots_at_end_valid_ = false;
   std::string model_error_;  // set by a callback that caught an exception
   std::vector<int> roots_found_;
-  // BDF's last difference-quotient Jacobian (column-major), kept for the next restart.
+  // BDF's last difference-quotient Jacobian (column-major), kept for the next restart;
+  // empty when none was computed on the current state's trajectory.
   std::vector<double> jacobian_;
   double jacobian_t_s_ = 0.0;
-  bool jacobian_valid_ = false;  // for the current state's trajectory
   bool reuse_jacobian_ = false;  // the next Jacobian CVODE asks for is the kept one
   long jacobians_reused_ = 0;
 

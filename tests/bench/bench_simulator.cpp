@@ -58,7 +58,7 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
     bench.ResumeTiming();
     frames += aw::bench::run_frames(sim, [&](const aw::bench::FrameCost& f) {
       frame_s.push_back(f.wall_s);
-      if (f.work.steps > 2 || f.work.jacobian_evaluations > 0) ++heavy;
+      if (aw::bench::heavy(f)) ++heavy;
     });
     restarts += sim.integrator_stats().reinits;
     steps += sim.integrator_stats().steps;

@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   }
   try {
     aw::apps::Scenario scenario = aw::apps::load_scenario(argv[1]);
-    if (argc > 2 && std::stod(argv[2]) > 0.0) scenario.rate_hz = std::stod(argv[2]);
+    const double rate_hz = argc > 2 ? std::stod(argv[2]) : 0.0;
+    if (rate_hz > 0.0) scenario.rate_hz = rate_hz;
     const std::size_t top = argc > 3 ? std::stoul(argv[3]) : 20;
     aw::apps::Simulator sim(aw::apps::load_run_setup(scenario));
     aw::bench::start_scenario(sim);
@@ -38,9 +39,7 @@ int main(int argc, char** argv) {
       std::printf("no frames\n");
       return 0;
     }
-    const auto heavy = std::count_if(frames.begin(), frames.end(), [](const auto& f) {
-      return f.work.steps > 2 || f.work.jacobian_evaluations > 0;
-    });
+    const auto heavy = std::count_if(frames.begin(), frames.end(), aw::bench::heavy);
     const auto over =
         std::count_if(frames.begin(), frames.end(), [](const auto& f) { return f.wall_s > 20e-6; });
     std::sort(frames.begin(), frames.end(),

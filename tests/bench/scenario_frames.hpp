@@ -20,6 +20,11 @@ struct FrameCost {
   aircraft::IntegratorStats work;
 };
 
+// What the integrator, not the host, makes slow: more than two steps or a Jacobian.
+inline bool heavy(const FrameCost& f) {
+  return f.work.steps > 2 || f.work.jacobian_evaluations > 0;
+}
+
 inline aircraft::IntegratorStats difference(const aircraft::IntegratorStats& after,
                                             const aircraft::IntegratorStats& before) {
   aircraft::IntegratorStats d;
