@@ -1,5 +1,7 @@
 #include "apps/frame_pacer.hpp"
 
+#include <sys/prctl.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -58,10 +60,18 @@ FramePacer::FramePacer(double rate_hz) {
   period_ns_ = std::llround(1e9 / rate_hz);
 }
 
+FramePacer::~FramePacer() {
+  if (saved_slack_ns_ > 0) prctl(PR_SET_TIMERSLACK, static_cast<unsigned long>(saved_slack_ns_));
+}
+
 std::uint64_t FramePacer::wait_next() {
   if (fast_) return 0;
   if (!started_) {
     started_ = true;
+    const int old_slack = prctl(PR_GET_TIMERSLACK);
+    if (old_slack > 0 && prctl(PR_SET_TIMERSLACK, 1UL) == 0) saved_slack_ns_ = old_slack;
+    const int slack = prctl(PR_GET_TIMERSLACK);
+    slack_ns_ = slack >= 0 ? slack : 0;
     next_ns_ = now_ns() + period_ns_;
   }
   std::uint64_t skipped = 0;

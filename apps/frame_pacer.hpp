@@ -6,6 +6,11 @@
 // skipped (the next deadline is the first one still in the future) and counted, rather than
 // run back to back to "catch up", which would replay stale inputs to the platform.
 // Wake-up jitter is the lateness of each wake-up against its deadline.
+//
+// Linux lets the kernel wake a SCHED_OTHER thread up to its timer slack after the time it
+// asked for (50 us by default), so that it can batch wake-ups. The pacer sets the slack of
+// the thread that waits to 1 ns while it paces, and puts the old one back when it is
+// destroyed. (SCHED_FIFO threads have none.)
 #pragma once
 
 #include <cstdint>
@@ -33,6 +38,9 @@ TimingSummary summarize(std::vector<double> samples_s);
 class FramePacer {
  public:
   explicit FramePacer(double rate_hz);
+  ~FramePacer();
+  FramePacer(const FramePacer&) = delete;
+  FramePacer& operator=(const FramePacer&) = delete;
 
   // Sleeps until the next frame's deadline (returns at once in fast mode) and returns the
   // number of periods skipped since the previous call (0 when on time).
@@ -43,6 +51,9 @@ class FramePacer {
   double period_s() const { return static_cast<double>(period_ns_) * 1e-9; }
   std::uint64_t overruns() const { return overruns_; }
   const std::vector<double>& wakeup_jitter_s() const { return jitter_s_; }
+  // The waiting thread's timer slack while pacing, ns (0 before the first wait or in fast
+  // mode; the system's value if it could not be set).
+  long timer_slack_ns() const { return slack_ns_; }
 
  private:
   std::int64_t period_ns_;
@@ -50,6 +61,8 @@ class FramePacer {
   bool started_ = false;
   bool fast_ = false;
   std::uint64_t overruns_ = 0;
+  long slack_ns_ = 0;
+  long saved_slack_ns_ = -1;  // the thread's slack before the first wait; -1: untouched
   std::vector<double> jitter_s_;
 };
 

@@ -692,6 +692,7 @@ int run(const RunOptions& o) {
                   {{"policy", scheduling.fifo ? "SCHED_FIFO" : "SCHED_OTHER"},
                    {"priority", scheduling.fifo ? scheduling.priority : 0},
                    {"memory_locked", scheduling.locked},
+                   {"timer_slack_ns", pacer.timer_slack_ns()},
                    {"problem", scheduling.problem}}}};
   if (maestro) {
     s["serial"] = {{"device", o.serial},

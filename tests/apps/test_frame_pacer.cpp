@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <sys/prctl.h>
+
 #include <thread>
 
 #include "apps/frame_pacer.hpp"
@@ -33,10 +35,28 @@ TEST_CASE("a frame that overruns skips the deadlines it missed instead of bursti
   for (double j : pacer.wakeup_jitter_s()) CHECK(j >= 0.0);  // never woken before a deadline
 }
 
+TEST_CASE("the waiting thread's timer slack is 1 ns while pacing, and restored after") {
+  const int inherited = prctl(PR_GET_TIMERSLACK);
+  REQUIRE(prctl(PR_SET_TIMERSLACK, 40000UL) == 0);  // any slack but Linux's default 50 us
+  const int before = prctl(PR_GET_TIMERSLACK);
+  REQUIRE(before == 40000);
+  {
+    FramePacer pacer(1000.0);
+    CHECK(pacer.timer_slack_ns() == 0);  // untouched until the first wait
+    pacer.wait_next();
+    CHECK(prctl(PR_GET_TIMERSLACK) == 1);
+    CHECK(pacer.timer_slack_ns() == 1);
+    pacer.wait_next();
+  }
+  CHECK(prctl(PR_GET_TIMERSLACK) == before);
+  prctl(PR_SET_TIMERSLACK, static_cast<unsigned long>(inherited));
+}
+
 TEST_CASE("fast mode does not sleep and measures nothing") {
   FramePacer pacer(40.0);
   pacer.set_fast(true);
   for (int i = 0; i < 100; ++i) CHECK(pacer.wait_next() == 0);
   CHECK(pacer.wakeup_jitter_s().empty());
+  CHECK(pacer.timer_slack_ns() == 0);  // nothing waits, nothing is changed
   CHECK_THROWS(FramePacer(0.0));
 }
