@@ -7,9 +7,26 @@
 namespace aw::apps {
 namespace {
 
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
 double smooth_step(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * (3.0 - 2.0 * u);
+}
+
+Vector6d as_vector(const platform::Pose& p) {
+  Vector6d v;
+  v << p.p_w_m, p.roll_rad, p.pitch_rad, p.yaw_rad;
+  return v;
+}
+
+platform::Pose as_pose(const Vector6d& v) {
+  platform::Pose p;
+  p.p_w_m = v.head<3>();
+  p.roll_rad = v[3];
+  p.pitch_rad = v[4];
+  p.yaw_rad = v[5];
+  return p;
 }
 
 }  // namespace
@@ -33,6 +50,7 @@ void MotionSupervisor::begin_transition(MotionState next, const platform::Pose& 
                                         double duration_s) {
   state_ = next;
   from_ = last_;
+  from_velocity_ = velocity_;
   to_ = to;
   elapsed_s_ = 0.0;
   duration_s_ = std::max(duration_s, 1e-9);
@@ -90,8 +108,16 @@ void MotionSupervisor::input_restored() {
   }
 }
 
+platform::Pose MotionSupervisor::braked_start() const {
+  const double u = std::clamp(elapsed_s_ / duration_s_, 0.0, 1.0);
+  double ease = 1.0;  // (1 - u)^k
+  for (int i = 0; i < brake_power; ++i) ease *= 1.0 - u;
+  return as_pose(as_vector(from_) + from_velocity_ * (u * duration_s_ * ease));
+}
+
 void MotionSupervisor::restart_from(const platform::Pose& at) {
   last_ = at;
+  velocity_.setZero();  // where the actuators stopped; how they move is not known
   switch (state_) {
     case MotionState::parked:
       begin_transition(MotionState::parking, park_pose_, timing_.park_s);
@@ -112,6 +138,7 @@ void MotionSupervisor::restart_from(const platform::Pose& at) {
 }
 
 platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
+  const platform::Pose before = last_;
   switch (state_) {
     case MotionState::parked: last_ = park_pose_; break;
     case MotionState::paused: break;  // hold
@@ -121,7 +148,7 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
     case MotionState::parking: {
       elapsed_s_ += dt_s;
       const double s = smooth_step(elapsed_s_ / duration_s_);
-      last_ = platform::interpolate(from_, blend_into_cue_ ? cue : to_, s);
+      last_ = platform::interpolate(braked_start(), blend_into_cue_ ? cue : to_, s);
       if (elapsed_s_ >= duration_s_) {
         if (state_ == MotionState::engaging) {
           state_ = pause_pending_ ? MotionState::paused : MotionState::running;
@@ -131,12 +158,16 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
         // washing_out stays at neutral until the input returns or the run parks.
         if (state_ == MotionState::washing_out) {
           from_ = to_;
+          from_velocity_.setZero();
           elapsed_s_ = duration_s_;
         }
       }
       break;
     }
   }
+  if (dt_s > 0.0) velocity_ = (as_vector(last_) - as_vector(before)) / dt_s;
+  // A non-finite cue is the limiter's to refuse; no transition is to inherit it.
+  if (!velocity_.allFinite()) velocity_.setZero();
   return last_;
 }
 

@@ -6,12 +6,21 @@
 //   a pause while engaging completes the rise (to the frozen cue), then holds: paused
 //   any --park (SIGINT, SIGTERM, fault, end of run)--> parking --(done)--> parked
 //
-// Transitions between poses follow a smooth-step s(u) = 3u^2 - 2u^3 (zero velocity at
-// both ends), so the platform never jumps. The supervisor works in platform poses
-// relative to neutral and leaves limits and inverse kinematics to the platform library,
-// which still clamps whatever comes out of here.
+// A transition over T from pose A, moving at v0, to a target B (at rest, or the moving
+// cue it blends into) follows
+//     P(t) = (1 - s(u)) (A + v0 g(t)) + s(u) B,   u = t / T,
+//     s(u) = 3u^2 - 2u^3,   g(t) = t (1 - u)^k,   k = brake_power,
+// so the pose and its velocity are continuous at both ends: the platform neither jumps nor
+// stops dead when a park or a wash-out begins while it moves, and arrives at the target's
+// own velocity. The brake term g starts at v0 and eases it to zero: it decelerates at
+// 2 k v0 / T at first and carries the pose at most T/(k+1) (k/(k+1))^k v0 (0.057 T v0)
+// past A. v0 is the commanded pose's velocity over the last frame; where the platform is
+// restarted (restart_from) it is taken at rest, as the limiter takes it. The supervisor works in
+// platform poses relative to neutral and leaves limits and inverse kinematics to the platform
+// library, which still clamps whatever comes out of here.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 
 #include "platform/pose.hpp"
@@ -27,6 +36,9 @@ struct MotionTiming {
   double park_s = 3.0;     // current pose -> park
   double washout_s = 2.0;  // current pose -> neutral after an input is lost
 };
+
+// The exponent k of the brake term g(t) = t (1 - t/T)^k above.
+inline constexpr int brake_power = 6;
 
 class MotionSupervisor {
  public:
@@ -53,12 +65,17 @@ class MotionSupervisor {
 
  private:
   void begin_transition(MotionState next, const platform::Pose& to, double duration_s);
+  // The start of the transition under way, with its brake term, at its elapsed time.
+  platform::Pose braked_start() const;
 
   platform::Pose park_pose_;
   MotionTiming timing_;
   MotionState state_ = MotionState::parked;
   platform::Pose last_;  // last commanded pose
+  // Its velocity over the last frame: x, y, z [m/s], roll, pitch, yaw [rad/s].
+  Eigen::Matrix<double, 6, 1> velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
   platform::Pose from_, to_;
+  Eigen::Matrix<double, 6, 1> from_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
   double elapsed_s_ = 0.0, duration_s_ = 0.0;
   bool blend_into_cue_ = false;   // engaging / resuming: the target is the moving cue
   bool pause_pending_ = false;    // paused while engaging

@@ -186,3 +186,88 @@ TEST_CASE("restart_from: each state goes on from where the platform really is, w
   for (int i = 0; i < 20; ++i) parking.step(cue, dt);
   CHECK(parking.parked());
 }
+
+namespace {
+
+// Follows a cue moving at `speed` (m/s in x, rad/s in roll) for 2 s, starts a transition
+// with `begin`, and walks it to its end: the largest change of velocity from one frame to
+// the next over the whole path, and how far past the point where it began the path goes.
+struct Corner {
+  double max_dv = 0.0;          // m/s (x) + rad/s (roll), frame to frame
+  double overshoot = 0.0;       // beyond the start, in the direction it moved
+  double speed_at_start = 0.0;  // over the first frame of the transition
+  Pose last;
+};
+template <class Begin>
+Corner moving_start(MotionSupervisor& m, double speed, double dt, int frames, Begin begin) {
+  m.engage();
+  Pose cue;
+  for (int i = 0; i < 120; ++i) m.step(cue, dt);  // risen to the cue at rest
+  REQUIRE(m.state() == MotionState::running);
+  Corner c;
+  Pose previous = m.step(cue, dt), current = previous;
+  for (int i = 0; i < 80; ++i) {  // 2 s at `speed`
+    cue.p_w_m.x() += speed * dt;
+    cue.roll_rad += speed * dt;
+    previous = current;
+    current = m.step(cue, dt);
+  }
+  begin(m);
+  const double start_x = current.p_w_m.x();
+  double v_x = (current.p_w_m.x() - previous.p_w_m.x()) / dt;
+  double v_roll = (current.roll_rad - previous.roll_rad) / dt;
+  for (int i = 0; i < frames; ++i) {
+    const Pose next = m.step(cue, dt);  // the cue goes on where it was; it is not followed
+    const double nv_x = (next.p_w_m.x() - current.p_w_m.x()) / dt;
+    const double nv_roll = (next.roll_rad - current.roll_rad) / dt;
+    if (i == 0) c.speed_at_start = nv_x;
+    c.max_dv = std::max(c.max_dv, std::abs(nv_x - v_x) + std::abs(nv_roll - v_roll));
+    c.overshoot = std::max(c.overshoot, next.p_w_m.x() - start_x);
+    v_x = nv_x;
+    v_roll = nv_roll;
+    current = next;
+  }
+  c.last = current;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("a park or a wash-out begun while the platform moves takes over its velocity") {
+  const double dt = 0.025, speed = 0.1;  // 0.1 m/s and 0.1 rad/s
+  const MotionTiming timing{1.0, 3.0, 2.0};
+  // P = (1 - s)(A + v0 g) + s B gives, per axis, |P''| <= v0 |g''| + 2 |s'| v0 |g'| +
+  // |s''| |B - A - v0 g| with |g''| <= 2k/T, |g'| <= 1, |s'| <= 1.5/T, |s''| <= 6/T^2 and
+  // |B - A - v0 g| <= d + 0.057 T v0: the distance d to go is 0.2 (m in x, rad in roll,
+  // after 2 s at 0.1). A frame's change of velocity is at most that times dt on each of
+  // the two axes; stopping dead would be 0.1 on each.
+  const auto max_change = [&](double T) {
+    const double d = 0.2;
+    const double a =
+        speed * 2.0 * brake_power / T + 3.0 * speed / T + 6.0 * (d + 0.0566 * T * speed) / (T * T);
+    return 2.0 * a * dt;
+  };
+  SUBCASE("park") {
+    MotionSupervisor m(lowered(), timing);
+    const Corner c = moving_start(m, speed, dt, 130, [](MotionSupervisor& s) { s.park(); });
+    CHECK(m.parked());
+    CHECK(distance(c.last, lowered()) < 1e-12);
+    CHECK(c.speed_at_start > 0.5 * speed);  // moving on, not stopped dead
+    CHECK(c.max_dv <= max_change(3.0));
+    CHECK(max_change(3.0) < 0.2 * 2 * speed);
+    // It carries on past where the park began, by at most 0.057 T v0.
+    CHECK(c.overshoot > 0.0);
+    CHECK(c.overshoot <= 0.0566 * 3.0 * speed);
+  }
+  SUBCASE("wash-out") {
+    MotionSupervisor m(lowered(), timing);
+    const Corner c = moving_start(m, speed, dt, 90, [](MotionSupervisor& s) { s.input_lost(); });
+    CHECK(m.state() == MotionState::washing_out);
+    CHECK(distance(c.last, Pose{}) < 1e-12);
+    CHECK(c.speed_at_start > 0.5 * speed);
+    CHECK(c.max_dv <= max_change(2.0));
+    CHECK(max_change(2.0) < 0.3 * 2 * speed);
+    CHECK(c.overshoot > 0.0);
+    CHECK(c.overshoot <= 0.0566 * 2.0 * speed);
+  }
+}

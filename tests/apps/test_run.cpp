@@ -806,3 +806,37 @@ TEST_CASE("an outside simulator back after a washout starts from the neutral cue
   CHECK(highest < 1e-9);
   CHECK(lowest < -1.0 * aw::units::deg);
 }
+
+TEST_CASE("a park begun while the platform moves carries its velocity, not a dead stop") {
+  // A surge onset at 3.2 s, after the 3 s rise, moves the platform forward; the park comes
+  // 0.4 s later, while it moves.
+  OutsideCruise outside;
+  aw::apps::Simulator& sim = outside.sim;
+  const double dt = sim.dt_s();
+  const Eigen::Vector3d onset = outside.cue.f_head_b_mps2;
+  std::vector<double> x;  // the platform centre's x, commanded, a frame each
+  for (int k = 0; k * dt < 3.6; ++k) {
+    outside.cue.f_head_b_mps2 = k * dt < 3.2 ? Eigen::Vector3d(0.0, 0.0, -aw::units::g0) : onset;
+    x.push_back(sim.frame({}, outside.cue).command.pose.p_w_m.x());
+  }
+  const double v_before = (x.back() - x[x.size() - 2]) / dt;
+  REQUIRE(std::abs(v_before) > 0.01);  // m/s: it does move
+  sim.park();
+  double max_dv = 0.0, v = v_before;
+  int frames = 0;
+  while (!sim.parked() && frames < 400) {
+    x.push_back(sim.frame({}, outside.cue).command.pose.p_w_m.x());
+    const double nv = (x.back() - x[x.size() - 2]) / dt;
+    if (frames == 0) CHECK(std::abs(nv - v_before) < 0.1 * std::abs(v_before));
+    max_dv = std::max(max_dv, std::abs(nv - v));
+    v = nv;
+    ++frames;
+  }
+  CHECK(sim.parked());
+  CAPTURE(v_before);
+  // Stopping dead is a change of the whole of v_before in one frame. The park's brake term
+  // decelerates at 2 k v0 / T = 4 v0 per second at most (apps/motion_supervisor.hpp), a
+  // tenth of v0 a frame at 40 Hz; the smooth-step towards the park pose adds its share.
+  CHECK(max_dv < 0.2 * std::abs(v_before));
+  CHECK(sim.limiter().rate_limited_frames == 0);
+}
