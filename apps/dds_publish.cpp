@@ -107,12 +107,14 @@ void fill_sim_status(const FrameOutput& f, bool com_connected, const FrameTiming
   out.fault_text[n] = '\0';
 }
 
-DdsPublisher::DdsPublisher(const comms::dds::Participant& participant, double status_period_s)
-    : aircraft_writer_(participant),
-      cue_writer_(participant),
+DdsPublisher::DdsPublisher(const comms::dds::Participant& participant, bool aircraft_state,
+                           double status_period_s)
+    : cue_writer_(participant),
       platform_writer_(participant),
       status_writer_(participant),
-      status_period_s_(status_period_s) {}
+      status_period_s_(status_period_s) {
+  if (aircraft_state) aircraft_writer_.emplace(participant);
+}
 
 template <class T>
 void DdsPublisher::write(const comms::dds::Writer<T>& writer, const T& sample) {
@@ -125,10 +127,12 @@ void DdsPublisher::write(const comms::dds::Writer<T>& writer, const T& sample) {
 }
 
 void DdsPublisher::publish(const FrameOutput& f, bool com_connected, const FrameTiming& timing) {
-  fill_aircraft_state(f, aircraft_);
+  if (aircraft_writer_) {
+    fill_aircraft_state(f, aircraft_);
+    write(*aircraft_writer_, aircraft_);
+  }
   fill_motion_cue(f, cue_);
   fill_platform_state(f, com_connected, platform_);
-  write(aircraft_writer_, aircraft_);
   write(cue_writer_, cue_);
   write(platform_writer_, platform_);
 

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "aeroworks_topics.h"
 #include "apps/simulator.hpp"
@@ -51,9 +52,13 @@ void fill_sim_status(const FrameOutput& f, bool com_connected, const FrameTiming
 // and SimStatus (transient-local) whenever its mode, COM, OUT OF RANGE or fault text
 // changes, and otherwise every status_period_s of simulation time. A failed write is
 // counted, never thrown: the platform's frame loop goes on without its displays.
+// Without aircraft_state (an outside simulator's MotionInput drives the run, and the
+// built-in aircraft is not flown) no AircraftState writer is created: a display then sees
+// no aircraft from this run, rather than one standing still at the scenario's start.
 class DdsPublisher {
  public:
-  explicit DdsPublisher(const comms::dds::Participant& participant, double status_period_s = 0.25);
+  explicit DdsPublisher(const comms::dds::Participant& participant, bool aircraft_state = true,
+                        double status_period_s = 0.25);
 
   void publish(const FrameOutput& f, bool com_connected, const FrameTiming& timing);
 
@@ -65,7 +70,7 @@ class DdsPublisher {
   template <class T>
   void write(const comms::dds::Writer<T>& writer, const T& sample);
 
-  comms::dds::Writer<AeroWorks_AircraftState> aircraft_writer_;
+  std::optional<comms::dds::Writer<AeroWorks_AircraftState>> aircraft_writer_;
   comms::dds::Writer<AeroWorks_MotionCue> cue_writer_;
   comms::dds::Writer<AeroWorks_PlatformState> platform_writer_;
   comms::dds::Writer<AeroWorks_SimStatus> status_writer_;

@@ -297,7 +297,7 @@ int run(const RunOptions& o) {
     if (!o.dds_config.empty())
       config.cyclone_config = "file://" + std::filesystem::absolute(o.dds_config).string();
     participant = std::make_unique<comms::dds::Participant>(config);
-    publisher = std::make_unique<DdsPublisher>(*participant);
+    publisher = std::make_unique<DdsPublisher>(*participant, !motion_from_dds);
     if (motion_from_dds) {
       dds_motion =
           std::make_unique<DdsInput<AeroWorks_MotionInput>>(*participant, timeouts.stale_s);

@@ -243,6 +243,9 @@ TEST_CASE("--source dds-motion: a surge specific force gives the washout's surge
   const auto dir = out_dir("dds-motion");
   t::ChildProcess run(
       run_command(config, "cruise.yaml", dir, {"--source", "dds-motion", "--duration", "13"}));
+  t::ChildProcess monitor({t::build_path("apps/aeroworks"), "monitor", "--domain",
+                           std::to_string(config.domain_id), "--partition", config.partition,
+                           "--dds-config", loopback_xml, "--rate", "4", "--duration", "8"});
   std::this_thread::sleep_for(4s);  // engaged (3 s) and resting at neutral
   t::ChildProcess peer(t::peer_command(
       config, {"--topics", "motion", "--surge-mps2", "2", "--rate-hz", "50", "--duration-s", "0"}));
@@ -250,7 +253,22 @@ TEST_CASE("--source dds-motion: a surge specific force gives the washout's surge
   std::this_thread::sleep_for(4s);
   peer.signal(SIGKILL);
   REQUIRE(run.wait_exit(40s) == 0);
+  REQUIRE(monitor.wait_exit(30s) == 0);
   const CsvTable log = read_csv(dir / "log.csv");
+
+  // The built-in aircraft is not flown: the run publishes no AircraftState, so a display
+  // sees the platform and no aircraft (not one standing still at the scenario's start).
+  std::istringstream lines(monitor.output());
+  int platform_lines = 0, aircraft_lines = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find(" | pose ") != std::string::npos) ++platform_lines;
+    if (line.rfind("t ", 0) == 0) ++aircraft_lines;
+  }
+  CHECK(platform_lines >= 10);
+  CHECK(aircraft_lines == 0);
+  const auto s = summary(dir);
+  CHECK(s["dds"]["samples_written"].get<long>() ==
+        2 * static_cast<long>(log.rows.size()) + s["dds"]["status_written"].get<long>());
 
   const auto on = times_where(log, "fx_head_mps2", [](double v) { return v == 2.0; });
   REQUIRE(on.size() > 40);
