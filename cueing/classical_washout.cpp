@@ -158,7 +158,6 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
     return held;
   }
   const platform::Pose previous = s.last.pose;
-  const Eigen::Matrix3d l_is = s.r_wb;  // cab attitude of the previous frame
   if (!s.started) {
     for (std::size_t i = 0; i < 2; ++i) {
       set_steady_state(p.tilt_low_pass[i], s.tilt_low_pass[i], 0.0);
@@ -173,17 +172,23 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
   WashoutOutput out;
   out.f_head_b_mps2 = in.f_head_b_mps2;
   out.omega_b_radps = in.omega_b_radps;
-  translational_channel(p, s, inertial_acceleration(p, l_is, in.f_head_b_mps2), out);
+  // The cab's attitude first: the tilt from this frame's input, the rotational channel's
+  // angles through the Euler-rate transform at the last frame's attitude (the one term
+  // that would otherwise make the frame implicit). The translational channel then takes
+  // L_IS f + g at this frame's attitude, as the continuous washout does; at the last
+  // frame's it lagged the tilt by a frame, which at 40 Hz moved the surge's path by 2 %
+  // of its excursion against 400 Hz.
   tilt_channel(p, s, in.f_head_b_mps2, out);
-  rotational_channel(p, s, l_is, in.omega_b_radps, out);
+  rotational_channel(p, s, s.r_wb, in.omega_b_radps, out);
   out.pose.roll_rad = out.beta_rot_rad.x() + out.tilt_rad.x();
   out.pose.pitch_rad = out.beta_rot_rad.y() + out.tilt_rad.y();
   out.pose.yaw_rad = out.beta_rot_rad.z();
+  s.r_wb = platform::rotation_wb(out.pose.roll_rad, out.pose.pitch_rad, out.pose.yaw_rad);
+  translational_channel(p, s, inertial_acceleration(p, s.r_wb, in.f_head_b_mps2), out);
 
   // The cue as the pilot's head receives it.
   const double t = p.sample_period_s();
   const double g = p.gravity_mps2;
-  s.r_wb = platform::rotation_wb(out.pose.roll_rad, out.pose.pitch_rad, out.pose.yaw_rad);
   out.f_cue_b_mps2 = s.r_wb.transpose() * (out.a_hp_w_mps2 - Eigen::Vector3d(0.0, 0.0, g));
   const Eigen::Vector3d beta_rate((out.pose.roll_rad - previous.roll_rad) / t,
                                   (out.pose.pitch_rad - previous.pitch_rad) / t,

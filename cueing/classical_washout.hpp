@@ -10,9 +10,9 @@
 //                   beta_r = integral T_s(beta) w_hp          T_s: body rates -> Euler rates
 //   sum             beta = beta_r + (phi_t, theta_t, 0)
 //
-// L_IS = R_wb(beta) = Rz Ry Rx (platform/pose.hpp) uses the platform attitude of the
-// previous frame. Frames: body axes x forward, y right, z down; platform world frame W
-// x forward, y right, z down, g_W = (0, 0, g).
+// L_IS = R_wb(beta) = Rz Ry Rx (platform/pose.hpp) uses this frame's attitude (the tilt and
+// rotational channels run first); T_s(beta) the previous frame's. Frames: body axes x forward, y
+// right, z down; platform world frame W x forward, y right, z down, g_W = (0, 0, g).
 //
 // The output Pose is the motion of the PILOT'S HEAD relative to its neutral position, in W:
 // p_w_m is the head displacement and the angles are the cab attitude. The platform library

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "common/units.hpp"
 #include "cueing/classical_washout.hpp"
@@ -66,7 +67,13 @@ TEST_CASE("a sustained specific force: 2nd-order high-pass leaves the offset f /
     WashoutInput in = at_rest();
     in.f_head_b_mps2.y() = -0.8;
     const WashoutOutput out = run(p, s, in, 60.0);
-    CHECK(out.pose.p_w_m.y() == doctest::Approx(-0.8 / (2.5 * 2.5)).epsilon(1e-4));
+    // Analogue: f / wn^2. The high-pass is the bilinear map pre-warped at wn, whose s is
+    // wn / tan(wn T / 2) (z - 1) / (z + 1), and position is its output integrated twice by
+    // trapezoids, whose s is (2 / T) (z - 1) / (z + 1): at DC the offset is f / wn^2 times
+    // (x / tan x)^2, x = wn T / 2 (0.99935 at 40 Hz).
+    const double x = 2.5 / 40.0 / 2.0;
+    const double warp = std::pow(x / std::tan(x), 2.0);
+    CHECK(out.pose.p_w_m.y() == doctest::Approx(-0.8 / (2.5 * 2.5) * warp).epsilon(1e-6).scale(0));
     CHECK(out.pose.roll_rad == 0.0);
   }
   SUBCASE("with tilt the residual L_IS f + g of the tilted cab is what is offset") {
@@ -81,7 +88,7 @@ TEST_CASE("a sustained specific force: 2nd-order high-pass leaves the offset f /
     const double theta = std::asin(f / g0);
     CHECK(out.pose.pitch_rad == doctest::Approx(theta).epsilon(1e-9));
     CHECK(out.pose.p_w_m.x() ==
-          doctest::Approx(f * (std::cos(theta) - 1.0) / (2.5 * 2.5)).epsilon(1e-3));
+          doctest::Approx(f * (std::cos(theta) - 1.0) / (2.5 * 2.5)).epsilon(1e-3).scale(0));
   }
 }
 
@@ -102,7 +109,7 @@ TEST_CASE("a constant angular rate: the platform angle starts the right way, the
     CHECK(first.omega_cue_b_radps[axis] * rate > 0.0);
     // HP2 (zeta 1, wn 1) then 1/s: angle(t) = rate t e^{-t}, peak rate / e at t = 1 s.
     const WashoutOutput peak = run(p, s, in, 1.0 - 1.0 / 40.0);
-    CHECK(angle(peak) == doctest::Approx(rate / std::numbers::e).epsilon(0.01));
+    CHECK(angle(peak) == doctest::Approx(rate / std::numbers::e).epsilon(0.01).scale(0));
     const WashoutOutput late = run(p, s, in, 30.0);
     CHECK(std::abs(angle(late)) < 1e-4 * deg * 100);
   }
@@ -199,6 +206,13 @@ TEST_CASE("pause freezes the pose and resume continues without a jump") {
 }
 
 TEST_CASE("the same IIR set gives the same motion at 40 Hz and 400 Hz") {
+  // A surge and a pitch rate for 3 s: the surge's high-pass motion and the tilt (rate
+  // limited) with the pitch rate's high-pass, at either rate. The bilinear map integrates
+  // by trapezoids, which takes a step between two samples for a ramp over that sample
+  // period: the response lags the step by half a period, 12.5 ms at 40 Hz and 1.25 ms at
+  // 400 Hz. With that lag the two agree along the whole path, against the motion's own
+  // size (a value at one instant can sit near a zero crossing, where any difference is
+  // large relatively).
   const auto trajectory_at = [](double fs) {
     const WashoutParams p = washout_params(washout_yaml(3), fs);
     WashoutState s = make_washout_state(p);
@@ -206,11 +220,40 @@ TEST_CASE("the same IIR set gives the same motion at 40 Hz and 400 Hz") {
     WashoutInput in = at_rest();
     in.f_head_b_mps2.x() = 1.0;
     in.omega_b_radps.y() = 8.0 * deg;
-    return run(p, s, in, 1.5);
+    std::vector<aw::platform::Pose> path;  // path[n]: n sample periods after the step
+    path.push_back(aw::platform::Pose{});
+    for (int n = 1; n <= static_cast<int>(std::lround(3.0 * fs)); ++n)
+      path.push_back(washout_step(p, s, in).pose);
+    return path;
   };
-  const WashoutOutput slow = trajectory_at(40.0), fast = trajectory_at(400.0);
-  CHECK(slow.pose.p_w_m.x() == doctest::Approx(fast.pose.p_w_m.x()).epsilon(0.02));
-  CHECK(slow.pose.pitch_rad == doctest::Approx(fast.pose.pitch_rad).epsilon(0.02));
+  const auto slow = trajectory_at(40.0), fast = trajectory_at(400.0);
+  // The fast path at time t, linearly between its samples.
+  const auto fast_at = [&](double t_s, auto field) {
+    const double k = t_s * 400.0;
+    const auto i = static_cast<std::size_t>(std::floor(k));
+    const double w = k - static_cast<double>(i);
+    return (1.0 - w) * field(fast[i]) + w * field(fast[i + 1]);
+  };
+  const auto x_of = [](const aw::platform::Pose& p) { return p.p_w_m.x(); };
+  const auto pitch_of = [](const aw::platform::Pose& p) { return p.pitch_rad; };
+  const double lag_s = (1.0 / 40.0 - 1.0 / 400.0) / 2.0;
+  double dx = 0.0, x = 0.0, dpitch = 0.0, pitch = 0.0;
+  for (std::size_t n = 1; n + 1 < slow.size(); ++n) {
+    const double t = static_cast<double>(n) / 40.0 - lag_s;
+    dx = std::max(dx, std::abs(slow[n].p_w_m.x() - fast_at(t, x_of)));
+    x = std::max(x, std::abs(slow[n].p_w_m.x()));
+    dpitch = std::max(dpitch, std::abs(slow[n].pitch_rad - fast_at(t, pitch_of)));
+    pitch = std::max(pitch, std::abs(slow[n].pitch_rad));
+  }
+  CAPTURE(dx);
+  CAPTURE(x);
+  CAPTURE(dpitch);
+  CAPTURE(pitch);
+  CHECK(x > 0.01);  // it moves: centimetres and degrees
+  CHECK(pitch > 2.0 * deg);
+  // 0.6 % and 0.2 %. (With L_IS a frame behind the tilt, the surge's path was 4 % off.)
+  CHECK(dx < 0.01 * x);
+  CHECK(dpitch < 0.01 * pitch);
 }
 
 TEST_CASE("Euler-rate transforms are inverse to each other and the identity when level") {
@@ -247,5 +290,5 @@ TEST_CASE("thesis 8.7.4 roll manoeuvre: tilt with the rotation, back, then the o
   CHECK(max_roll_pause > 3.0 * deg);        // then rolled right: "the rotation has ended"
   CHECK(max_roll_second > max_roll_pause);  // and right again with the right roll
   // HP2 with zeta = 1 and wn = 1: a 15 deg/s step peaks at 15/e deg.
-  CHECK(-min_roll_first == doctest::Approx(15.0 * deg / std::numbers::e).epsilon(0.01));
+  CHECK(-min_roll_first == doctest::Approx(15.0 * deg / std::numbers::e).epsilon(0.01).scale(0));
 }
