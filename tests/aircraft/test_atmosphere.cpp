@@ -19,11 +19,11 @@ TEST_CASE("ISA 1976 at 0, 5000, 11000 and 20000 m geopotential matches the publi
     const AirState air = isa1976(row.h_m);
     CHECK(air.temperature_k == doctest::Approx(row.t_k).epsilon(1e-4));
     CHECK(air.pressure_pa == doctest::Approx(row.p_pa).epsilon(1e-4));
-    CHECK(air.density_kgpm3 == doctest::Approx(row.rho).epsilon(1e-4));
+    CHECK(air.density_kgpm3 == doctest::Approx(row.rho).epsilon(1e-4).scale(0));
   }
   // Sea level: a = 340.294 m/s, mu = 1.7894e-5 Pa s.
   CHECK(isa1976(0.0).speed_of_sound_mps == doctest::Approx(340.294).epsilon(1e-5));
-  CHECK(isa1976(0.0).dynamic_viscosity_pas == doctest::Approx(1.7894e-5).epsilon(1e-4));
+  CHECK(isa1976(0.0).dynamic_viscosity_pas == doctest::Approx(1.7894e-5).epsilon(1e-4).scale(0));
   // 32 km geopotential: T 228.65 K, p 868.019 Pa (top of the third layer).
   CHECK(isa1976(32000.0).temperature_k == doctest::Approx(228.65).epsilon(1e-6));
   CHECK(isa1976(32000.0).pressure_pa == doctest::Approx(868.019).epsilon(1e-4));
@@ -40,7 +40,7 @@ TEST_CASE("geometric and geopotential heights convert both ways") {
   // geopotential, where p = 5529.3 Pa and rho = 0.088910 kg/m^3 (NOAA table I, geometric).
   const AirState air = air_state({}, 20000.0);
   CHECK(air.pressure_pa == doctest::Approx(5529.3).epsilon(1e-4));
-  CHECK(air.density_kgpm3 == doctest::Approx(0.088910).epsilon(1e-4));
+  CHECK(air.density_kgpm3 == doctest::Approx(0.088910).epsilon(1e-4).scale(0));
 }
 
 TEST_CASE("a temperature offset keeps sea-level pressure and hydrostatic balance") {
@@ -55,7 +55,8 @@ TEST_CASE("a temperature offset keeps sea-level pressure and hydrostatic balance
     const double step = 1.0;
     const double dpdh =
         (isa1976(h + step, dt).pressure_pa - isa1976(h - step, dt).pressure_pa) / (2 * step);
-    CHECK(dpdh == doctest::Approx(-isa1976(h, dt).density_kgpm3 * aw::units::g0).epsilon(1e-6));
+    CHECK(dpdh ==
+          doctest::Approx(-isa1976(h, dt).density_kgpm3 * aw::units::g0).epsilon(1e-6).scale(0));
   }
   // Warmer air is thinner at the same pressure height.
   CHECK(isa1976(3000.0, dt).density_kgpm3 < isa1976(3000.0).density_kgpm3);
@@ -83,6 +84,6 @@ TEST_CASE("Stevens & Lewis air data: textbook constants and closeness to ISA") {
   for (double h_ft : {5000.0, 10000.0, 20000.0, 30000.0}) {
     CAPTURE(h_ft);
     CHECK(air_state(sl_model, h_ft * ft).density_kgpm3 ==
-          doctest::Approx(air_state({}, h_ft * ft).density_kgpm3).epsilon(0.01));
+          doctest::Approx(air_state({}, h_ft * ft).density_kgpm3).epsilon(0.01).scale(0));
   }
 }

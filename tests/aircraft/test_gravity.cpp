@@ -35,7 +35,7 @@ TEST_CASE("J2 gravity at the ellipsoid agrees with Somigliana's normal gravity")
 TEST_CASE("gravitation far away is a point mass and J2 flattens it near the Earth") {
   // At 1e9 m the J2 term is (a/r)^2 J2 ~ 4e-8 relative.
   const Eigen::Vector3d far(1e9, 0.0, 0.0);
-  CHECK(gravitation_j2_ecef(far).x() == doctest::Approx(-wgs84::gm / 1e18).epsilon(1e-7));
+  CHECK(gravitation_j2_ecef(far).x() == doctest::Approx(-wgs84::gm / 1e18).epsilon(1e-7).scale(0));
   // Gravitation at equal radius is stronger over the equator than over the pole
   // (1 + 1.5 J2 vs 1 - 3 J2 along the radius, Stevens & Lewis eq. 1.4-3).
   const double r = 7e6;

@@ -206,7 +206,7 @@ TEST_CASE("a rolling tyre's side force follows its slip angle with JSBSim's corn
   const double normal = c.spring_npm * 0.05;
   const double pacejka_slope = std::sin(2.8 * std::atan(0.06 * 0.1)) / 0.1;  // per degree
   CHECK(-side_force(0.1) / (c.side_friction * normal * 0.1) ==
-        doctest::Approx(pacejka_slope).epsilon(0.01));
+        doctest::Approx(pacejka_slope).epsilon(0.01).scale(0));
   // At 5.95 deg it gives 71 % of the peak, s(1) = 1/sqrt(2), and it never exceeds it.
   CHECK(-side_force(5.95) / (c.side_friction * normal) ==
         doctest::Approx(std::sqrt(0.5)).epsilon(1e-3));

@@ -86,9 +86,9 @@ TEST_CASE("a linear-derivative aircraft has the closed-form short period and phu
   CHECK(modes[0].zeta == doctest::Approx(a3 / (2.0 * std::sqrt(a2))).epsilon(0.01));
   const double ph_wn = std::sqrt(a0 / a2);
   CHECK(modes[1].name == "phugoid");
-  CHECK(modes[1].wn_rad_s == doctest::Approx(ph_wn).epsilon(0.01));
+  CHECK(modes[1].wn_rad_s == doctest::Approx(ph_wn).epsilon(0.01).scale(0));
   CHECK(modes[1].zeta ==
-        doctest::Approx((a1 * a2 - a0 * a3) / (a2 * a2) / (2.0 * ph_wn)).epsilon(0.05));
+        doctest::Approx((a1 * a2 - a0 * a3) / (a2 * a2) / (2.0 * ph_wn)).epsilon(0.05).scale(0));
 }
 
 TEST_CASE("central differences are exact for quadratics") {

@@ -174,7 +174,8 @@ TEST_CASE("the SportStar's short period follows the textbook approximation with 
     xm[filter] = a + d_filter;
     return airframe->evaluate(fc, trimmed.controls, xm, xdot);
   };
-  const double da = 1e-4, dq = 1e-4, tau = 0.02;
+  const double da = 1e-4, dq = 1e-4, tau = airframe->params().aero.alpha_dot_time_constant_s;
+  REQUIRE(tau > 0.0);
   const auto lift = [&](const Wrench& w, double a) {
     return -w.force_b_n.dot(Eigen::Vector3d(-std::sin(a), 0.0, std::cos(a)));
   };
@@ -200,8 +201,8 @@ TEST_CASE("the SportStar's short period follows the textbook approximation with 
   // and zeta for a short period 20 times faster than the phugoid. (Holding the filter at
   // its trim value instead turns Cm_alpha_dot into a stiffness -Cm_alpha_dot/tau, and
   // nearly doubles wn.)
-  CHECK(sp.wn_rad_s == doctest::Approx(wn).epsilon(0.02));
-  CHECK(sp.zeta == doctest::Approx(zeta).epsilon(0.05));
+  CHECK(sp.wn_rad_s == doctest::Approx(wn).epsilon(0.02).scale(0));
+  CHECK(sp.zeta == doctest::Approx(zeta).epsilon(0.05).scale(0));
 }
 
 TEST_CASE("the F-16's engine lag follows its throttle alone: its linear model is unchanged") {

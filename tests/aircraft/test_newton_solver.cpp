@@ -38,7 +38,7 @@ TEST_CASE("badly scaled unknowns converge when scaled") {
   };
   const NewtonResult res = solve_newton(f, vec({0.2, 1e4}), vec({0.1, 1e4}), vec({1e3, 1}));
   REQUIRE(res.converged);
-  CHECK(res.x[0] == doctest::Approx(0.05).epsilon(1e-8));
+  CHECK(res.x[0] == doctest::Approx(0.05).epsilon(1e-8).scale(0));
   CHECK(res.x[1] == doctest::Approx(2e4).epsilon(1e-8));
 }
 

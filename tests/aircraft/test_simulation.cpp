@@ -177,7 +177,7 @@ TEST_CASE("rotating Earth: a body at rest relative to the Earth stays put and re
         doctest::Approx(wgs84::normal_gravity_somigliana(where.lat_rad) - 3.086e-6 * 500.0)
             .epsilon(2e-5));
   // The gyro reads the Earth's rotation.
-  CHECK(s.omega_b_radps.norm() == doctest::Approx(wgs84::omega_e).epsilon(1e-9));
+  CHECK(s.omega_b_radps.norm() == doctest::Approx(wgs84::omega_e).epsilon(1e-9).scale(0));
 }
 
 TEST_CASE("rotating Earth: a body dropped from a tower lands east by the Coriolis amount") {
@@ -200,8 +200,8 @@ TEST_CASE("rotating Earth: a body dropped from a tower lands east by the Corioli
   const Eigen::Vector3d offset_ned = ned_to_ecef(lat, 0.3).transpose() * (s.position_ecef_m - foot);
   const double expected = ref::coriolis_east_deflection_m(s.t_s, g, wgs84::omega_e, lat);
   MESSAGE("east deflection " << offset_ned.y() << " m, analytic " << expected << " m");
-  CHECK(expected == doctest::Approx(0.0805).epsilon(0.01));
-  CHECK(offset_ned.y() == doctest::Approx(expected).epsilon(0.01));
+  CHECK(expected == doctest::Approx(0.0805).epsilon(0.01).scale(0));
+  CHECK(offset_ned.y() == doctest::Approx(expected).epsilon(0.01).scale(0));
   // The simulation stays stopped at the impact.
   sim.advance_to(s.t_s + 1.0, {});
   CHECK(sim.state().t_s == s.t_s);

@@ -130,7 +130,9 @@ TEST_CASE("with the throttle fixed the trim finds the climb angle the excess pow
   const double weight = c172.params.mass.mass_kg * 9.80665;
   CHECK(r.gamma_rad > 0.0);
   CHECK(std::sin(r.gamma_rad) ==
-        doctest::Approx((r.thrust_n * std::cos(r.alpha_rad) - r.drag_n) / weight).epsilon(0.03));
+        doctest::Approx((r.thrust_n * std::cos(r.alpha_rad) - r.drag_n) / weight)
+            .epsilon(0.03)
+            .scale(0));
 }
 
 TEST_CASE("resting on the gear, the wheels carry the weight and the aircraft does not move") {
@@ -160,13 +162,13 @@ TEST_CASE("a climb whose throttle lies far from the first guess still trims") {
   REQUIRE_MESSAGE(r.converged, r.message);
   CHECK(r.controls.throttle > 0.5);
   CHECK(r.controls.throttle < 1.0);
-  CHECK(r.gamma_rad == doctest::Approx(target.gamma_rad).epsilon(1e-6));
+  CHECK(r.gamma_rad == doctest::Approx(target.gamma_rad).epsilon(1e-6).scale(0));
   // The same throttle, fixed, climbs at the same angle: the two formulations agree.
   TrimTarget fixed = target;
   fixed.throttle = r.controls.throttle;
   const TrimResult same = trim(c172, fixed);
   REQUIRE_MESSAGE(same.converged, same.message);
-  CHECK(same.gamma_rad == doctest::Approx(target.gamma_rad).epsilon(1e-4));
+  CHECK(same.gamma_rad == doctest::Approx(target.gamma_rad).epsilon(1e-4).scale(0));
 }
 
 TEST_CASE("a climb steeper than full power gives fails and names the throttle") {
@@ -298,7 +300,14 @@ TEST_CASE("the SportStar with flaps trims at 1.2 times its flap stall speed") {
     turn.turn_rate_radps = 9.80665 * std::tan(phi) / turn.airspeed_mps;
     const TrimResult banked = trim(sportstar, turn);
     REQUIRE_MESSAGE(banked.converged, banked.message);
-    CHECK(banked.phi_rad == doctest::Approx(phi).epsilon(0.01));
+    // The turn's bank of the wind axes is phi; the body's bank is steeper, as the body x
+    // axis points alpha above the path: level and without sideslip, tan(phi_body) =
+    // tan(phi) / cos(alpha) (Stevens & Lewis's coordinated-turn constraint, gamma = beta = 0),
+    // if nothing but lift turns the aircraft. At zero sideslip the rudder and the
+    // propeller's slipstream leave a small side force, 0.3 to 0.4 % of the bank here.
+    CHECK(std::abs(banked.beta_rad) < 0.01 * units::deg);
+    CHECK(std::tan(banked.phi_rad) ==
+          doctest::Approx(std::tan(phi) / std::cos(banked.alpha_rad)).epsilon(0.005).scale(0));
     CHECK((banked.lift_n + banked.thrust_n * std::sin(banked.alpha_rad)) ==
           doctest::Approx(weight / std::cos(phi)).epsilon(0.015));
   }

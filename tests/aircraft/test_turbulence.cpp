@@ -93,8 +93,9 @@ TEST_CASE("turbulence has the Dryden variance and autocorrelations") {
   // R_u(T)/sigma^2 = exp(-1); R_w(T)/sigma^2 = exp(-1)/2; R_w(2T) = 0.
   const int lag_u = static_cast<int>(std::lround(s.length_m[0] / v / dt));
   const int lag_w = static_cast<int>(std::lround(s.length_m[2] / v / dt));
-  CHECK(autocorrelation(x, 0, lag_u) == doctest::Approx(std::exp(-1.0)).epsilon(0.05));
-  CHECK(autocorrelation(x, 2, lag_w) == doctest::Approx(0.5 * std::exp(-1.0)).epsilon(0.1));
+  CHECK(autocorrelation(x, 0, lag_u) == doctest::Approx(std::exp(-1.0)).epsilon(0.05).scale(0));
+  CHECK(autocorrelation(x, 2, lag_w) ==
+        doctest::Approx(0.5 * std::exp(-1.0)).epsilon(0.1).scale(0));
   CHECK(std::abs(autocorrelation(x, 2, 2 * lag_w)) < 0.03);
 }
 
@@ -187,16 +188,16 @@ TEST_CASE("rotational gusts have the MIL-F-8785C variances and the roll gust its
     const double a = 3.0 * b * om / pi;
     return om * om * dryden_second_order_phi(s.sigma_mps[1], l_v, om) / (1.0 + a * a);
   });
-  CHECK(dryden_roll_sigma_radps(s, b) == doctest::Approx(std::sqrt(var_p)).epsilon(1e-4));
+  CHECK(dryden_roll_sigma_radps(s, b) == doctest::Approx(std::sqrt(var_p)).epsilon(1e-4).scale(0));
 
   Eigen::Vector3d var = Eigen::Vector3d::Zero();
   for (const GustSample& g : x) var += g.rate_radps.cwiseProduct(g.rate_radps);
   var /= n;
   MESSAGE("rms p, q, r ", var.cwiseSqrt().transpose(), " analytic ", std::sqrt(var_p), " ",
           std::sqrt(var_q), " ", std::sqrt(var_r));
-  CHECK(std::sqrt(var[0]) == doctest::Approx(std::sqrt(var_p)).epsilon(0.03));
-  CHECK(std::sqrt(var[1]) == doctest::Approx(std::sqrt(var_q)).epsilon(0.05));
-  CHECK(std::sqrt(var[2]) == doctest::Approx(std::sqrt(var_r)).epsilon(0.05));
+  CHECK(std::sqrt(var[0]) == doctest::Approx(std::sqrt(var_p)).epsilon(0.03).scale(0));
+  CHECK(std::sqrt(var[1]) == doctest::Approx(std::sqrt(var_q)).epsilon(0.05).scale(0));
+  CHECK(std::sqrt(var[2]) == doctest::Approx(std::sqrt(var_r)).epsilon(0.05).scale(0));
 
   // p_g is first-order: R_p(T_p) / sigma_p^2 = exp(-1).
   const int lag = static_cast<int>(std::lround(4.0 * b / (pi * v) / dt));
@@ -204,7 +205,7 @@ TEST_CASE("rotational gusts have the MIL-F-8785C variances and the roll gust its
   for (std::size_t i = 0; i + static_cast<std::size_t>(lag) < x.size(); ++i) {
     sum += x[i].rate_radps[0] * x[i + static_cast<std::size_t>(lag)].rate_radps[0];
   }
-  CHECK(sum / (var[0] * n) == doctest::Approx(std::exp(-1.0)).epsilon(0.05));
+  CHECK(sum / (var[0] * n) == doctest::Approx(std::exp(-1.0)).epsilon(0.05).scale(0));
 
   // q_g follows -dw_g/dx = -(1/V) dw_g/dt, r_g follows +dv_g/dx: correlated with the
   // central differences of the gust velocities, with those signs (weakly: the raw

@@ -279,7 +279,9 @@ TEST_CASE("a fault ends the run with status 1, parked, and says when and why") {
   while (first < log.rows.size() && log.rows[first][frozen] == 0.0) ++first;
   REQUIRE(first < log.rows.size());
   const double t_fault = log.rows[first][log.index("t_s")];
-  CHECK(t_fault == doctest::Approx(0.8).epsilon(0.5));
+  CAPTURE(t_fault);
+  CHECK(t_fault > 0.6);  // 20 m at 25 m/s, less the CG height above the wheels, plus g
+  CHECK(t_fault < 1.0);
   std::ifstream in(err);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   std::ostringstream said;

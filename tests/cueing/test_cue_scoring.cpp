@@ -49,7 +49,7 @@ TEST_CASE("a missing cue: the error is the perceived RMS, nothing is falsely cue
   const Run r = roll_sine(0.3, 1.0, 40, 0.0);
   // RMS of a sine of the perceived amplitude (the start-up transient is a few per cent).
   CHECK(r.scores.angular_rate[0].rms_error ==
-        doctest::Approx(r.perceived_amplitude / std::sqrt(2.0)).epsilon(0.02));
+        doctest::Approx(r.perceived_amplitude / std::sqrt(2.0)).epsilon(0.02).scale(0));
   CHECK(r.scores.angular_rate[0].correlation == 0.0);
   CHECK(r.scores.angular_rate[0].false_cue_count == 0);
 }
@@ -61,13 +61,14 @@ TEST_CASE("a cue of the wrong sign: r = -1, two false cues per period, analytic 
   const ChannelScore& roll = r.scores.angular_rate[0];
   CHECK(roll.correlation == doctest::Approx(-1.0));
   CHECK(roll.rms_error ==
-        doctest::Approx(2.0 * r.perceived_amplitude / std::sqrt(2.0)).epsilon(0.02));
+        doctest::Approx(2.0 * r.perceived_amplitude / std::sqrt(2.0)).epsilon(0.02).scale(0));
   CHECK(roll.false_cue_count >= 2 * periods - 1);
   CHECK(roll.false_cue_count <= 2 * periods + 1);
   // |A sin| above the threshold th for a fraction 1 - (2/pi) asin(th / A) of the time.
   const double th = PerceptionParams{}.rotation_threshold_radps[0];
   const double fraction = 1.0 - 2.0 / pi * std::asin(th / r.perceived_amplitude);
-  CHECK(roll.false_cue_s == doctest::Approx(fraction * periods * 2 * pi / w).epsilon(0.02));
+  CHECK(roll.false_cue_s ==
+        doctest::Approx(fraction * periods * 2 * pi / w).epsilon(0.02).scale(0));
 }
 
 TEST_CASE("held washout frames are not scored") {

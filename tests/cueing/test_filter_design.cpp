@@ -138,12 +138,17 @@ TEST_CASE("Butterworth filters are -3.01 dB at their cut-off and maximally flat"
       CHECK(db(std::abs(frequency_response(f, wc, 1.0 / fs))) ==
             doctest::Approx(-3.0103).epsilon(1e-4));
       CHECK(is_stable(f));
-      // |H|^2 = 1 / (1 + (w/wc)^(2n)) in the low-pass pass band (analogue formula).
+      // |H|^2 = 1 / (1 + (w/wc)^(2n)) in the low-pass pass band (analogue formula), through
+      // the bilinear map pre-warped at wc: the analogue frequency of w is
+      // wc tan(w T/2) / tan(wc T/2).
       if (band == FilterBand::low_pass) {
-        const double w = 0.5;
-        const double expected = 1.0 / std::sqrt(1.0 + std::pow(w / wc, 2.0 * order));
-        CHECK(db(std::abs(frequency_response(f, w, 1.0 / fs))) ==
-              doctest::Approx(db(expected)).epsilon(1e-3));
+        const double w = 0.5, t = 1.0 / fs;
+        const double ratio = std::tan(w * t / 2.0) / std::tan(wc * t / 2.0);
+        const double expected = 1.0 / std::sqrt(1.0 + std::pow(ratio, 2.0 * order));
+        const double gain = std::abs(frequency_response(f, w, t));
+        CHECK(gain == doctest::Approx(expected).epsilon(1e-12).scale(0));
+        // What flatness is about: the droop 1 - |H|, from 1.4e-2 (order 1) to 2.3e-10 (6).
+        CHECK(1.0 - gain == doctest::Approx(1.0 - expected).epsilon(1e-3).scale(0));
       } else {
         CHECK(zeros_at_dc(f) == order);
       }

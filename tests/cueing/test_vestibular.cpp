@@ -39,8 +39,8 @@ TEST_CASE("the otolith model has the Young-Meiry gains: 0.4 at DC, about 1 mid-b
   const std::complex<double> s(0.0, 0.8);
   const std::complex<double> ym = 1.5 * (s + 1.0 / 13.2) / ((s + 1.0 / 5.33) * (s + 1.0 / 0.66));
   const std::complex<double> h = frequency_response(m.otolith, 0.8, 1.0 / 200.0);
-  CHECK(std::abs(h) == doctest::Approx(std::abs(ym)).epsilon(2e-3));
-  CHECK(std::arg(h) == doctest::Approx(std::arg(ym)).epsilon(2e-3));
+  CHECK(std::abs(h) == doctest::Approx(std::abs(ym)).epsilon(2e-3).scale(0));
+  CHECK(std::arg(h) == doctest::Approx(std::arg(ym)).epsilon(2e-3).scale(0));
 }
 
 TEST_CASE("a head at rest perceives no rotation and a constant specific force") {
