@@ -9,6 +9,9 @@ namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
+// Slower than this (m/s, rad/s) is at rest for a pause's hold.
+constexpr double still_speed = 1e-6;
+
 double smooth_step(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * (3.0 - 2.0 * u);
@@ -70,20 +73,35 @@ void MotionSupervisor::park() {
   blend_on_resume_ = false;
 }
 
+void MotionSupervisor::begin_hold(const Vector6d& velocity) {
+  hold_from_ = last_;
+  // Under a micrometre (microradian) a second is at rest: the hold is where the pause came.
+  hold_velocity_ = velocity.lpNorm<Eigen::Infinity>() > still_speed ? velocity : Vector6d::Zero();
+  hold_elapsed_s_ = 0.0;
+}
+
 void MotionSupervisor::pause() {
-  if (state_ == MotionState::running) state_ = MotionState::paused;
+  if (state_ == MotionState::running) {
+    state_ = MotionState::paused;
+    begin_hold(velocity_);
+  }
   // Rising to a frozen cue is already a hold at its end: the pause takes over there.
   if (state_ == MotionState::engaging) pause_pending_ = true;
 }
 
 void MotionSupervisor::resume() {
-  // The washout was frozen with the aircraft, so its cue equals the held pose: following
-  // it again is continuous.
-  if (state_ == MotionState::paused) state_ = MotionState::running;
-  // Held somewhere else than the cue (restart_from): blend into it instead.
-  if (state_ == MotionState::running && blend_on_resume_) {
-    begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
-    blend_into_cue_ = true;
+  if (state_ == MotionState::paused) {
+    state_ = MotionState::running;
+    if (blend_on_resume_) {
+      // Held somewhere else than the cue (restart_from): blend into it over the engage time.
+      begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
+      blend_into_cue_ = true;
+    } else if (!hold_velocity_.isZero()) {
+      // Braked past the frozen cue: back into it, from the brake's state, over pause_s.
+      begin_transition(MotionState::engaging, platform::Pose{}, timing_.pause_s);
+      blend_into_cue_ = true;
+    }
+    // Otherwise the hold is the frozen washout's cue: following it again is continuous.
   }
   blend_on_resume_ = false;
   pause_pending_ = false;
@@ -124,6 +142,7 @@ void MotionSupervisor::restart_from(const platform::Pose& at) {
       break;
     case MotionState::paused:  // held where the platform is; the resume blends from there
       blend_on_resume_ = true;
+      begin_hold(Vector6d::Zero());
       break;
     case MotionState::running:
     case MotionState::engaging:
@@ -141,7 +160,15 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
   const platform::Pose before = last_;
   switch (state_) {
     case MotionState::parked: last_ = park_pose_; break;
-    case MotionState::paused: break;  // hold
+    case MotionState::paused: {  // brake to the hold, then hold
+      if (hold_elapsed_s_ >= timing_.pause_s || hold_velocity_.isZero()) break;
+      hold_elapsed_s_ = std::min(hold_elapsed_s_ + dt_s, timing_.pause_s);
+      const double u = timing_.pause_s > 0.0 ? hold_elapsed_s_ / timing_.pause_s : 1.0;
+      const double rest = 1.0 - u;
+      last_ = as_pose(as_vector(hold_from_) +
+                      hold_velocity_ * (timing_.pause_s * (1.0 - rest * rest * rest) / 3.0));
+      break;
+    }
     case MotionState::running: last_ = cue; break;
     case MotionState::engaging:
     case MotionState::washing_out:
@@ -152,6 +179,8 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
       if (elapsed_s_ >= duration_s_) {
         if (state_ == MotionState::engaging) {
           state_ = pause_pending_ ? MotionState::paused : MotionState::running;
+          // The rise ends at rest on the frozen cue: the hold is there.
+          if (pause_pending_) begin_hold(Vector6d::Zero());
           pause_pending_ = false;
         }
         if (state_ == MotionState::parking) state_ = MotionState::parked;

@@ -15,7 +15,13 @@
 // own velocity. The brake term g starts at v0 and eases it to zero: it decelerates at
 // 2 k v0 / T at first and carries the pose at most T/(k+1) (k/(k+1))^k v0 (0.057 T v0)
 // past A. v0 is the commanded pose's velocity over the last frame; where the platform is
-// restarted (restart_from) it is taken at rest, as the limiter takes it. The supervisor works in
+// restarted (restart_from) it is taken at rest, as the limiter takes it.
+//
+// A pause holds the platform (thesis 8.5.5) where a brake from its velocity brings it to
+// rest over pause_s: P(t) = A + v0 T (1 - (1 - u)^3) / 3, which decelerates at 2 v0 / T at
+// first and stops v0 T / 3 past A. The washout is frozen at A meanwhile, so the resume
+// blends from the hold back into the cue over pause_s (a pause that came at rest holds at
+// A exactly, and its resume follows the cue at once). The supervisor works in
 // platform poses relative to neutral and leaves limits and inverse kinematics to the platform
 // library, which still clamps whatever comes out of here.
 #pragma once
@@ -35,6 +41,7 @@ struct MotionTiming {
   double engage_s = 3.0;   // park -> neutral
   double park_s = 3.0;     // current pose -> park
   double washout_s = 2.0;  // current pose -> neutral after an input is lost
+  double pause_s = 0.5;    // a pause's brake to rest, and its resume's blend into the cue
 };
 
 // The exponent k of the brake term g(t) = t (1 - t/T)^k above.
@@ -67,6 +74,8 @@ class MotionSupervisor {
   void begin_transition(MotionState next, const platform::Pose& to, double duration_s);
   // The start of the transition under way, with its brake term, at its elapsed time.
   platform::Pose braked_start() const;
+  // A pause's hold begins here: braked to rest from `velocity` over pause_s.
+  void begin_hold(const Eigen::Matrix<double, 6, 1>& velocity);
 
   platform::Pose park_pose_;
   MotionTiming timing_;
@@ -80,6 +89,10 @@ class MotionSupervisor {
   bool blend_into_cue_ = false;   // engaging / resuming: the target is the moving cue
   bool pause_pending_ = false;    // paused while engaging
   bool blend_on_resume_ = false;  // restarted while paused: the resume blends into the cue
+  // A pause's brake: from where and how fast it began, and how long it has run.
+  platform::Pose hold_from_;
+  Eigen::Matrix<double, 6, 1> hold_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  double hold_elapsed_s_ = 0.0;
 };
 
 }  // namespace aw::apps

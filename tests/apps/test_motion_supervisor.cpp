@@ -271,3 +271,75 @@ TEST_CASE("a park or a wash-out begun while the platform moves takes over its ve
     CHECK(c.overshoot <= 0.0566 * 2.0 * speed);
   }
 }
+
+TEST_CASE("a pause while the platform moves brakes it to a hold, and the resume blends back") {
+  const double dt = 0.025, speed = 0.1, T = 0.5;  // pause_s
+  MotionSupervisor m(lowered(), {1.0, 3.0, 2.0, T});
+  m.engage();
+  Pose cue;
+  for (int i = 0; i < 60; ++i) m.step(cue, dt);
+  REQUIRE(m.state() == MotionState::running);
+  Pose previous = m.step(cue, dt), current = previous;
+  for (int i = 0; i < 40; ++i) {  // 1 s at 0.1 m/s and 0.1 rad/s
+    cue.p_w_m.x() += speed * dt;
+    cue.roll_rad += speed * dt;
+    previous = current;
+    current = m.step(cue, dt);
+  }
+  const Pose at_pause = current;
+  double v = (current.p_w_m.x() - previous.p_w_m.x()) / dt;
+  REQUIRE(v == doctest::Approx(speed).scale(0));
+  m.pause();  // the washout freezes: the cue stays where it is
+  // P = A + v0 T (1 - (1 - u)^3) / 3: |P''| <= 2 v0 / T, a frame's change of velocity at
+  // most 2 v0 dt / T (a tenth of v0 here; stopping dead is all of it).
+  double max_dv = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    const Pose next = m.step(cue, dt);
+    const double nv = (next.p_w_m.x() - current.p_w_m.x()) / dt;
+    max_dv = std::max(max_dv, std::abs(nv - v));
+    v = nv;
+    current = next;
+    CHECK(m.state() == MotionState::paused);
+  }
+  CHECK(max_dv <= 2.0 * speed / T * dt * (1.0 + 1e-9));
+  // At rest T / 3 v0 past where the pause came, on both axes, and held there.
+  Pose hold = at_pause;
+  hold.p_w_m.x() += speed * T / 3.0;
+  hold.roll_rad += speed * T / 3.0;
+  CHECK(distance(current, hold) < 1e-12);
+  CHECK(distance(m.step(cue, dt), current) == 0.0);  // held there
+  // The resume: from rest at the hold back into the cue, which moves on, over T.
+  m.resume();
+  CHECK(m.state() == MotionState::engaging);
+  v = 0.0;
+  max_dv = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    cue.p_w_m.x() += speed * dt;
+    cue.roll_rad += speed * dt;
+    const Pose next = m.step(cue, dt);
+    const double nv = (next.p_w_m.x() - current.p_w_m.x()) / dt;
+    max_dv = std::max(max_dv, std::abs(nv - v));
+    v = nv;
+    current = next;
+  }
+  CHECK(m.state() == MotionState::running);
+  CHECK(distance(current, cue) < 1e-12);
+  // The smooth-step's 6 d / T^2 over the hold's offset d = v0 T / 3 (2v0/T), its 1.5 / T
+  // times the cue's v0 (3 v0 / T): a frame's change of velocity under 5 v0 dt / T.
+  CHECK(max_dv < 5.0 * speed / T * dt);
+}
+
+TEST_CASE("a pause at rest holds exactly where it came, and its resume follows at once") {
+  MotionSupervisor m(lowered(), {0.1, 0.1, 0.1, 0.5});
+  m.engage();
+  Pose cue;
+  cue.pitch_rad = 0.05;
+  for (int i = 0; i < 20; ++i) m.step(cue, 0.025);
+  REQUIRE(m.state() == MotionState::running);
+  m.pause();
+  for (int i = 0; i < 30; ++i) CHECK(m.step(cue, 0.025).pitch_rad == 0.05);
+  m.resume();
+  CHECK(m.state() == MotionState::running);
+  cue.pitch_rad = 0.06;
+  CHECK(m.step(cue, 0.025).pitch_rad == 0.06);
+}

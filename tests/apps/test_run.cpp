@@ -763,8 +763,12 @@ TEST_CASE("an outside simulator's pause holds the platform and shows as paused")
       CHECK(f.motion == aw::apps::MotionState::paused);  // the supervisor holds too
     } else if (f.paused) {
       ++paused_outside;
-    } else if (t > 3.1) {
+    } else if (t > 3.1 && (t < 4.0 || t > 5.5 - dt / 2)) {
       CHECK(f.motion == aw::apps::MotionState::running);
+    } else if (t > 3.1 && t < 5.5 - 1.5 * dt) {
+      // The platform moved when the pause came: braked to a hold past the frozen cue, it
+      // blends back into the cue over pause_s (apps/motion_supervisor.hpp).
+      CHECK(f.motion == aw::apps::MotionState::engaging);
     }
   }
   CHECK(paused_frames == 40);
@@ -778,7 +782,7 @@ TEST_CASE("an outside simulator's pause holds the platform and shows as paused")
   cue.paused = false;
   CHECK(sim.frame(aw::aircraft::ControlInputs{}, cue).motion == aw::apps::MotionState::paused);
   sim.resume();
-  CHECK(sim.frame(aw::aircraft::ControlInputs{}, cue).motion == aw::apps::MotionState::running);
+  CHECK(sim.frame(aw::aircraft::ControlInputs{}, cue).motion != aw::apps::MotionState::paused);
 }
 
 TEST_CASE("an outside simulator back after a washout starts from the neutral cue") {

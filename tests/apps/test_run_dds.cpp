@@ -226,11 +226,18 @@ TEST_CASE("ControlInput.pause freezes the aircraft and holds the platform until 
   // sampling.
   CHECK(until - from <= 3.0 + 0.05);
   CHECK(until - from >= 2.0);
-  // Frozen: every aircraft and platform value stays exactly as it was when the pause came.
-  for (const char* c : {"alt_m", "lat_deg", "airspeed_mps", "roll_deg", "plat_x_m",
-                        "plat_pitch_deg", "wo_tilt_pitch_deg"}) {
+  // Frozen: every aircraft and washout value stays exactly as it was when the pause came;
+  // the platform, braked to rest over the supervisor's 0.5 s (apps/motion_supervisor.hpp)
+  // if it moved, stays where that brought it.
+  for (const char* c : {"alt_m", "lat_deg", "airspeed_mps", "roll_deg", "wo_tilt_pitch_deg"}) {
     CAPTURE(c);
     const auto v = window(log, c, from, until);
+    CHECK(*std::max_element(v.begin(), v.end()) == *std::min_element(v.begin(), v.end()));
+  }
+  for (const char* c : {"plat_x_m", "plat_pitch_deg"}) {
+    CAPTURE(c);
+    const auto v = window(log, c, from + 0.5 + 0.025, until);
+    REQUIRE(v.size() > 40);
     CHECK(*std::max_element(v.begin(), v.end()) == *std::min_element(v.begin(), v.end()));
   }
   // Resumed: the aircraft flies on (its position moves again).
