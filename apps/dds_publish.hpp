@@ -48,7 +48,7 @@ void fill_platform_state(const FrameOutput& f, bool com_connected, AeroWorks_Pla
 void fill_sim_status(const FrameOutput& f, bool com_connected, const FrameTiming& timing,
                      AeroWorks_SimStatus& out);
 
-// The four state writers of a run. publish() sends the three state streams every frame
+// The state writers of a run. publish() sends the state streams every frame
 // and SimStatus (transient-local) whenever its mode, COM, OUT OF RANGE or fault text
 // changes, and otherwise every status_period_s of simulation time. A failed write is
 // counted, never thrown: the platform's frame loop goes on without its displays.

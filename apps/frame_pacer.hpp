@@ -10,7 +10,8 @@
 // Linux lets the kernel wake a SCHED_OTHER thread up to its timer slack after the time it
 // asked for (50 us by default), so that it can batch wake-ups. The pacer sets the slack of
 // the thread that waits to 1 ns while it paces, and puts the old one back when it is
-// destroyed. (SCHED_FIFO threads have none.)
+// destroyed; slack is a thread's own, so the pacer is to be destroyed on the thread that
+// waits. (SCHED_FIFO threads have none.)
 #pragma once
 
 #include <cstdint>

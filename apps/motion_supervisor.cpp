@@ -47,7 +47,7 @@ const char* to_string(MotionState state) {
 }
 
 MotionSupervisor::MotionSupervisor(platform::Pose park_pose, MotionTiming timing)
-    : park_pose_(park_pose), timing_(timing), last_(park_pose) {}
+    : park_pose_(park_pose), timing_(timing), last_(park_pose), commanded_(park_pose) {}
 
 void MotionSupervisor::begin_transition(MotionState next, const platform::Pose& to,
                                         double duration_s) {
@@ -135,6 +135,7 @@ platform::Pose MotionSupervisor::braked_start() const {
 
 void MotionSupervisor::restart_from(const platform::Pose& at) {
   last_ = at;
+  commanded_ = at;
   velocity_.setZero();  // where the actuators stopped; how they move is not known
   switch (state_) {
     case MotionState::parked:
@@ -194,10 +195,20 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
       break;
     }
   }
-  if (dt_s > 0.0) velocity_ = (as_vector(last_) - as_vector(before)) / dt_s;
+  velocity_ =
+      dt_s > 0.0 ? Vector6d((as_vector(last_) - as_vector(before)) / dt_s) : Vector6d::Zero();
   // A non-finite cue is the limiter's to refuse; no transition is to inherit it.
   if (!velocity_.allFinite()) velocity_.setZero();
   return last_;
+}
+
+void MotionSupervisor::commanded(const platform::Pose& pose, double dt_s) {
+  if (!as_vector(pose).allFinite()) return;
+  velocity_ = dt_s > 0.0 && as_vector(commanded_).allFinite()
+                  ? Vector6d((as_vector(pose) - as_vector(commanded_)) / dt_s)
+                  : Vector6d::Zero();
+  commanded_ = pose;
+  last_ = pose;
 }
 
 }  // namespace aw::apps

@@ -12,10 +12,13 @@
 //     s(u) = 3u^2 - 2u^3,   g(t) = t (1 - u)^k,   k = brake_power,
 // so the pose and its velocity are continuous at both ends: the platform neither jumps nor
 // stops dead when a park or a wash-out begins while it moves, and arrives at the target's
-// own velocity. The brake term g starts at v0 and eases it to zero: it decelerates at
-// 2 k v0 / T at first and carries the pose at most T/(k+1) (k/(k+1))^k v0 (0.057 T v0)
-// past A. v0 is the commanded pose's velocity over the last frame; where the platform is
-// restarted (restart_from) it is taken at rest, as the limiter takes it.
+// own velocity. The brake term g starts at v0 and eases it to zero: on its own it
+// decelerates at 2 k v0 / T at first and carries the pose at most T/(k+1) (k/(k+1))^k v0
+// (0.0567 T v0) beyond the smooth-step's path from A to B. A and v0 are the pose the
+// platform was commanded last, after the limits (commanded()), and its velocity over the
+// last frame: not the request, which the limiter may have held back or turned around at
+// the edge of the workspace. Where the platform is restarted (restart_from) it is taken at
+// rest, as the limiter takes it.
 //
 // A pause holds the platform (thesis 8.5.5) where a brake from its velocity brings it to
 // rest over pause_s: P(t) = A + v0 T (1 - (1 - u)^3) / 3, which decelerates at 2 v0 / T at
@@ -66,6 +69,10 @@ class MotionSupervisor {
 
   // One frame: the pose to command, given the cue the washout computed this frame.
   platform::Pose step(const platform::Pose& cue, double dt_s);
+  // The head pose the platform was commanded this frame, after the limits: what a
+  // transition or a pause's hold starts from, and whose change over dt_s is the velocity
+  // it carries. Without it, the supervisor's own last pose stands for it.
+  void commanded(const platform::Pose& pose, double dt_s);
 
   MotionState state() const { return state_; }
   bool parked() const { return state_ == MotionState::parked; }
@@ -80,9 +87,10 @@ class MotionSupervisor {
   platform::Pose park_pose_;
   MotionTiming timing_;
   MotionState state_ = MotionState::parked;
-  platform::Pose last_;  // last commanded pose
+  platform::Pose last_;  // last pose commanded (after the limits, where commanded() says)
   // Its velocity over the last frame: x, y, z [m/s], roll, pitch, yaw [rad/s].
   Eigen::Matrix<double, 6, 1> velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  platform::Pose commanded_;  // the last pose commanded() gave
   platform::Pose from_, to_;
   Eigen::Matrix<double, 6, 1> from_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
   double elapsed_s_ = 0.0, duration_s_ = 0.0;

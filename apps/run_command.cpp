@@ -378,7 +378,6 @@ int run(const RunOptions& o) {
   std::uint16_t maestro_errors_said = 0;
   // The last command the servos were sent, and how many times the port had connected.
   struct SentCommand {
-    platform::Pose head_request;
     platform::Pose pose;
     platform::PerLeg positions;
   };
@@ -520,7 +519,7 @@ int run(const RunOptions& o) {
       maestro->service();
       const std::uint64_t connects = port->counters().connects;
       if (connects > connects_seen && connects_seen > 0 && sent) {
-        sim.actuators_rest_at(sent->head_request, sent->pose, sent->positions);
+        sim.actuators_rest_at(sent->pose, sent->positions);
       }
       connects_seen = connects;
     }
@@ -556,7 +555,7 @@ int run(const RunOptions& o) {
       if (ok && port->state() == comms::LinkState::connected &&
           maestro->send_targets(targets) != comms::WriteResult::dropped) {
         ++serial_sent;
-        sent = SentCommand{f.head_request, f.command.pose, f.command.positions};
+        sent = SentCommand{f.command.pose, f.command.positions};
       } else {
         ++serial_dropped;
       }
@@ -800,8 +799,9 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Folder for log.csv, summary.json and plots (default out/SCENARIO)");
   cmd->add_option("--serial", o->serial, "Serial device of the Pololu Maestro (e.g. /dev/ttyACM0)");
   cmd->add_flag("--dds", o->dds,
-                "Publish AircraftState, MotionCue, PlatformState and SimStatus on DDS and take "
-                "the controls from a DDS ControlInput writer when one is live");
+                "Publish AircraftState (not with --source dds-motion), MotionCue, PlatformState "
+                "and SimStatus on DDS and take the controls from a DDS ControlInput writer when "
+                "one is live");
   cmd->add_option("--dds-config", o->dds_config,
                   "Cyclone DDS XML file (default: $CYCLONEDDS_URI, else data/dds/loopback.xml)")
       ->check(CLI::ExistingFile);

@@ -140,6 +140,7 @@ Simulator::Simulator(RunSetup setup)
   limiter_.rate_limited_frames = limiter_.rejected_frames = limiter_.abrupt_stops = 0;
   limiter_.out_of_range_until_s = -1.0;
   out_.command = c;
+  supervisor_.commanded(pf::head_pose_from(setup_.geometry, c.pose), 0.0);
 }
 
 void Simulator::start_aircraft() {
@@ -233,9 +234,8 @@ void Simulator::input_restored() {
   supervisor_.input_restored();
 }
 
-void Simulator::actuators_rest_at(const pf::Pose& head_request, const pf::Pose& pose,
-                                  const pf::PerLeg& positions) {
-  supervisor_.restart_from(head_request);
+void Simulator::actuators_rest_at(const pf::Pose& pose, const pf::PerLeg& positions) {
+  supervisor_.restart_from(pf::head_pose_from(setup_.geometry, pose));
   limiter_.pose = pose;
   limiter_.positions = positions;
   limiter_.targets = positions;
@@ -311,6 +311,9 @@ const FrameOutput& Simulator::frame(const ac::ControlInputs& controls,
   const pf::Pose& h = out_.head_request;
   const pf::Pose request = pf::pose_from_head(g, h.p_w_m, h.roll_rad, h.pitch_rad, h.yaw_rad);
   out_.command = pf::limit_motion(g, setup_.limits, limiter_, request, dt_);
+  // What the platform was commanded, not what was asked: the supervisor's transitions
+  // start from it and carry its velocity.
+  supervisor_.commanded(pf::head_pose_from(g, out_.command.pose), dt_);
   out_.platform_displacement_m = pf::displacement_from_neutral(g, out_.command.pose);
 
   // 7. actuators

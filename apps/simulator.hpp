@@ -92,12 +92,12 @@ class Simulator {
   // says nothing of the new one, whose first sample is then an onset from neutral.
   void input_restored();
   // The actuators are known to rest at an earlier frame's command (the servos held the
-  // last targets that reached them while their link was down): the head pose that frame
-  // asked for, and the command the limiter made of it. The limiter goes on from there at
-  // rest, and the supervisor blends from there back into the cue (or starts its park or
-  // washout over), so the platform returns smoothly instead of in one frame.
-  void actuators_rest_at(const platform::Pose& head_request, const platform::Pose& pose,
-                         const platform::PerLeg& positions);
+  // last targets that reached them while their link was down): the pose and actuator
+  // positions the limiter commanded then. The limiter goes on from there at rest, and the
+  // supervisor blends from there (the head pose of that command) back into the cue (or
+  // starts its park or washout over), so the platform returns smoothly instead of in one
+  // frame.
+  void actuators_rest_at(const platform::Pose& pose, const platform::PerLeg& positions);
 
   bool parked() const { return supervisor_.parked(); }
   double dt_s() const { return dt_; }

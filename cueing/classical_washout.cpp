@@ -176,7 +176,7 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
   // angles through the Euler-rate transform at the last frame's attitude (the one term
   // that would otherwise make the frame implicit). The translational channel then takes
   // L_IS f + g at this frame's attitude, as the continuous washout does; at the last
-  // frame's it lagged the tilt by a frame, which at 40 Hz moved the surge's path by 2 %
+  // frame's it lagged the tilt by a frame, which at 40 Hz moved the surge's path by 4 %
   // of its excursion against 400 Hz.
   tilt_channel(p, s, in.f_head_b_mps2, out);
   rotational_channel(p, s, s.r_wb, in.omega_b_radps, out);

@@ -28,4 +28,11 @@ Eigen::Vector3d head_position_w_m(const Geometry& geometry, const Pose& pose) {
   return pose.p_w_m + rotation_wb(pose) * geometry.head_offset_b_m;
 }
 
+Pose head_pose_from(const Geometry& geometry, const Pose& pose) {
+  Pose head = pose;
+  head.p_w_m =
+      head_position_w_m(geometry, pose) - head_position_w_m(geometry, neutral_pose(geometry));
+  return head;
+}
+
 }  // namespace aw::platform

@@ -29,5 +29,8 @@ Pose pose_from_head(const Geometry& geometry, const Eigen::Vector3d& head_displa
                     double roll_rad, double pitch_rad, double yaw_rad);
 // The head's position in W at a pose.
 Eigen::Vector3d head_position_w_m(const Geometry& geometry, const Pose& pose);
+// The inverse of pose_from_head: the head's displacement from its neutral position (in W) as
+// p_w_m, with the pose's rotation (about the head).
+Pose head_pose_from(const Geometry& geometry, const Pose& pose);
 
 }  // namespace aw::platform

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <sched.h>
 #include <sys/prctl.h>
 
 #include <thread>
@@ -36,6 +37,10 @@ TEST_CASE("a frame that overruns skips the deadlines it missed instead of bursti
 }
 
 TEST_CASE("the waiting thread's timer slack is 1 ns while pacing, and restored after") {
+  if (sched_getscheduler(0) != SCHED_OTHER) {
+    MESSAGE("a real-time thread has no timer slack: nothing to test");
+    return;
+  }
   const int inherited = prctl(PR_GET_TIMERSLACK);
   REQUIRE(prctl(PR_SET_TIMERSLACK, 40000UL) == 0);  // any slack but Linux's default 50 us
   const int before = prctl(PR_GET_TIMERSLACK);

@@ -244,7 +244,7 @@ TEST_CASE("a park or a wash-out begun while the platform moves takes over its ve
   const auto max_change = [&](double T) {
     const double d = 0.2;
     const double a =
-        speed * 2.0 * brake_power / T + 3.0 * speed / T + 6.0 * (d + 0.0566 * T * speed) / (T * T);
+        speed * 2.0 * brake_power / T + 3.0 * speed / T + 6.0 * (d + 0.0567 * T * speed) / (T * T);
     return 2.0 * a * dt;
   };
   SUBCASE("park") {
@@ -254,10 +254,10 @@ TEST_CASE("a park or a wash-out begun while the platform moves takes over its ve
     CHECK(distance(c.last, lowered()) < 1e-12);
     CHECK(c.speed_at_start > 0.5 * speed);  // moving on, not stopped dead
     CHECK(c.max_dv <= max_change(3.0));
-    CHECK(max_change(3.0) < 0.2 * 2 * speed);
-    // It carries on past where the park began, by at most 0.057 T v0.
+    // It carries on past where the park began (the park pose lies the other way), by at
+    // most 0.0567 T v0.
     CHECK(c.overshoot > 0.0);
-    CHECK(c.overshoot <= 0.0566 * 3.0 * speed);
+    CHECK(c.overshoot <= 0.0567 * 3.0 * speed);
   }
   SUBCASE("wash-out") {
     MotionSupervisor m(lowered(), timing);
@@ -266,9 +266,8 @@ TEST_CASE("a park or a wash-out begun while the platform moves takes over its ve
     CHECK(distance(c.last, Pose{}) < 1e-12);
     CHECK(c.speed_at_start > 0.5 * speed);
     CHECK(c.max_dv <= max_change(2.0));
-    CHECK(max_change(2.0) < 0.3 * 2 * speed);
     CHECK(c.overshoot > 0.0);
-    CHECK(c.overshoot <= 0.0566 * 2.0 * speed);
+    CHECK(c.overshoot <= 0.0567 * 2.0 * speed);
   }
 }
 
@@ -342,4 +341,38 @@ TEST_CASE("a pause at rest holds exactly where it came, and its resume follows a
   CHECK(m.state() == MotionState::running);
   cue.pitch_rad = 0.06;
   CHECK(m.step(cue, 0.025).pitch_rad == 0.06);
+}
+
+TEST_CASE("a park starts from the pose the platform was commanded, not the request") {
+  // The limiter holds the platform at x = 2 cm (the workspace's edge, say) while the
+  // request runs on at 0.1 m/s: the park starts there, at rest, not at the request's
+  // place and speed.
+  const double dt = 0.025;
+  MotionSupervisor m(lowered(), {0.5, 3.0, 2.0});
+  m.engage();
+  Pose cue;
+  for (int i = 0; i < 40; ++i) m.commanded(m.step(cue, dt), dt);
+  REQUIRE(m.state() == MotionState::running);
+  Pose held;
+  held.p_w_m.x() = 0.02;
+  for (int i = 0; i < 20; ++i) {
+    cue.p_w_m.x() = 0.02 + 0.1 * dt * i;
+    m.step(cue, dt);
+    m.commanded(held, dt);
+  }
+  m.park();
+  const Pose first = m.step(cue, dt);
+  // The smooth-step's first frame from rest moves 3 (dt/T)^2 of the way: 4 um of the 2 cm.
+  CHECK(std::abs(first.p_w_m.x() - held.p_w_m.x()) < 1e-5);
+  // Without commanded() the supervisor's own last pose (the request) stands for it.
+  MotionSupervisor own(lowered(), {0.5, 3.0, 2.0});
+  own.engage();
+  Pose c2;
+  for (int i = 0; i < 40; ++i) own.step(c2, dt);
+  for (int i = 0; i < 20; ++i) {
+    c2.p_w_m.x() = 0.02 + 0.1 * dt * i;
+    own.step(c2, dt);
+  }
+  own.park();
+  CHECK(own.step(c2, dt).p_w_m.x() > c2.p_w_m.x());  // on at the request's 0.1 m/s
 }

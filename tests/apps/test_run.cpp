@@ -280,7 +280,9 @@ TEST_CASE("a fault ends the run with status 1, parked, and says when and why") {
   REQUIRE(first < log.rows.size());
   const double t_fault = log.rows[first][log.index("t_s")];
   CAPTURE(t_fault);
-  CHECK(t_fault > 0.6);  // 20 m at 25 m/s, less the CG height above the wheels, plus g
+  // 20 m at a 25 m/s sink with g: 0.70 s; the wing's lift, slowing the sink as the nose
+  // comes up, makes it about 0.8 s.
+  CHECK(t_fault > 0.6);
   CHECK(t_fault < 1.0);
   std::ifstream in(err);
   const std::string text((std::istreambuf_iterator<char>(in)), {});

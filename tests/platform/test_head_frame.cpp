@@ -32,3 +32,19 @@ TEST_CASE("the head moves by the commanded displacement whatever the rotation") 
   CHECK((head_position_w_m(g, p) - head_neutral - d).norm() < 1e-15);
   CHECK(p.roll_rad == -0.1);
 }
+
+TEST_CASE("head_pose_from undoes pose_from_head, on both platforms") {
+  for (const Geometry* g : {&testing::model(), &testing::full_size()}) {
+    const Eigen::Vector3d d(-0.01, 0.02, 0.005);
+    const Pose centre = pose_from_head(*g, d, 0.12, -0.08, 0.3);
+    const Pose head = head_pose_from(*g, centre);
+    CHECK((head.p_w_m - d).norm() < 1e-15);
+    CHECK(head.roll_rad == 0.12);
+    CHECK(head.pitch_rad == -0.08);
+    CHECK(head.yaw_rad == 0.3);
+    // And the other way round: a centre pose through the head and back.
+    const Pose again = pose_from_head(*g, head.p_w_m, head.roll_rad, head.pitch_rad, head.yaw_rad);
+    CHECK((again.p_w_m - centre.p_w_m).norm() < 1e-15);
+  }
+  CHECK(head_pose_from(testing::model(), neutral_pose(testing::model())).p_w_m.norm() == 0.0);
+}
