@@ -83,7 +83,7 @@ TEST_CASE("a linear-derivative aircraft has the closed-form short period and phu
   REQUIRE(modes.size() == 2);
   CHECK(modes[0].name == "short period");
   CHECK(modes[0].wn_rad_s == doctest::Approx(std::sqrt(a2)).epsilon(0.01));
-  CHECK(modes[0].zeta == doctest::Approx(a3 / (2.0 * std::sqrt(a2))).epsilon(0.01));
+  CHECK(modes[0].zeta == doctest::Approx(a3 / (2.0 * std::sqrt(a2))).epsilon(0.01).scale(0));
   const double ph_wn = std::sqrt(a0 / a2);
   CHECK(modes[1].name == "phugoid");
   CHECK(modes[1].wn_rad_s == doctest::Approx(ph_wn).epsilon(0.01).scale(0));
