@@ -271,6 +271,32 @@ TEST_CASE("a park or a wash-out begun while the platform moves takes over its ve
   }
 }
 
+namespace {
+
+// Steps `frames` frames from `start` (moving at `v` in x) with the cue moving on at
+// `cue_speed` in x and roll: where it ends, and the largest change of its x velocity from
+// one frame to the next.
+struct Track {
+  Pose at;
+  double v = 0.0;
+  double max_dv = 0.0;
+};
+Track track(MotionSupervisor& m, Pose& cue, double cue_speed, double dt, int frames, Track start) {
+  Track t = start;
+  for (int i = 0; i < frames; ++i) {
+    cue.p_w_m.x() += cue_speed * dt;
+    cue.roll_rad += cue_speed * dt;
+    const Pose next = m.step(cue, dt);
+    const double v = (next.p_w_m.x() - t.at.p_w_m.x()) / dt;
+    t.max_dv = std::max(t.max_dv, std::abs(v - t.v));
+    t.v = v;
+    t.at = next;
+  }
+  return t;
+}
+
+}  // namespace
+
 TEST_CASE("a pause while the platform moves brakes it to a hold, and the resume blends back") {
   const double dt = 0.025, speed = 0.1, T = 0.5;  // pause_s
   MotionSupervisor m(lowered(), {1.0, 3.0, 2.0, T});
@@ -291,16 +317,10 @@ TEST_CASE("a pause while the platform moves brakes it to a hold, and the resume 
   m.pause();  // the washout freezes: the cue stays where it is
   // P = A + v0 T (1 - (1 - u)^3) / 3: |P''| <= 2 v0 / T, a frame's change of velocity at
   // most 2 v0 dt / T (a tenth of v0 here; stopping dead is all of it).
-  double max_dv = 0.0;
-  for (int i = 0; i < 40; ++i) {
-    const Pose next = m.step(cue, dt);
-    const double nv = (next.p_w_m.x() - current.p_w_m.x()) / dt;
-    max_dv = std::max(max_dv, std::abs(nv - v));
-    v = nv;
-    current = next;
-    CHECK(m.state() == MotionState::paused);
-  }
-  CHECK(max_dv <= 2.0 * speed / T * dt * (1.0 + 1e-9));
+  const Track braked = track(m, cue, 0.0, dt, 40, {current, v});
+  CHECK(m.state() == MotionState::paused);
+  CHECK(braked.max_dv <= 2.0 * speed / T * dt * (1.0 + 1e-9));
+  current = braked.at;
   // At rest T / 3 v0 past where the pause came, on both axes, and held there.
   Pose hold = at_pause;
   hold.p_w_m.x() += speed * T / 3.0;
@@ -310,22 +330,12 @@ TEST_CASE("a pause while the platform moves brakes it to a hold, and the resume 
   // The resume: from rest at the hold back into the cue, which moves on, over T.
   m.resume();
   CHECK(m.state() == MotionState::engaging);
-  v = 0.0;
-  max_dv = 0.0;
-  for (int i = 0; i < 20; ++i) {
-    cue.p_w_m.x() += speed * dt;
-    cue.roll_rad += speed * dt;
-    const Pose next = m.step(cue, dt);
-    const double nv = (next.p_w_m.x() - current.p_w_m.x()) / dt;
-    max_dv = std::max(max_dv, std::abs(nv - v));
-    v = nv;
-    current = next;
-  }
+  const Track back = track(m, cue, speed, dt, 20, {current, 0.0});
   CHECK(m.state() == MotionState::running);
-  CHECK(distance(current, cue) < 1e-12);
+  CHECK(distance(back.at, cue) < 1e-12);
   // The smooth-step's 6 d / T^2 over the hold's offset d = v0 T / 3 (2v0/T), its 1.5 / T
   // times the cue's v0 (3 v0 / T): a frame's change of velocity under 5 v0 dt / T.
-  CHECK(max_dv < 5.0 * speed / T * dt);
+  CHECK(back.max_dv < 5.0 * speed / T * dt);
 }
 
 TEST_CASE("a pause at rest holds exactly where it came, and its resume follows at once") {
