@@ -30,8 +30,8 @@ Eigen::Vector3d inertial_acceleration(const WashoutParams& p, const Eigen::Matri
   return l_is * f + Eigen::Vector3d(0.0, 0.0, p.gravity_mps2);
 }
 
-// Restarts the high-pass filters in the steady state of a constant input (output zero), so
-// a sustained input present at start or resume is not cued as a step.
+// Starts the high-pass filters in the steady state of a constant input (output zero), so
+// a sustained input present at the start is not cued as a step.
 void seed_high_pass(const WashoutParams& p, WashoutState& s, const WashoutInput& in) {
   const Eigen::Vector3d a = inertial_acceleration(p, s.r_wb, in.f_head_b_mps2);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -164,9 +164,10 @@ WashoutOutput washout_step(const WashoutParams& p, WashoutState& s, const Washou
     }
     seed_high_pass(p, s, in);
     s.started = true;
-  } else if (s.paused) {
-    seed_high_pass(p, s, in);
   }
+  // A resume goes on from the frozen state as if the pause had not been: restarting the
+  // high-pass filters there would drop the memory that washes out the integrators'
+  // velocity, and the position would drift on at it for good.
   s.paused = false;
 
   WashoutOutput out;

@@ -21,8 +21,8 @@
 //
 // Non-finite input, or input beyond 1000 m/s^2 or 50 rad/s, never reaches the output: the
 // step is skipped, the last output is held and the fault is counted. While paused the output is
-// frozen; on resume the high-pass filters restart in the steady state of the new input, so the pose
-// continues from where it stopped without a jump. Units: m, m/s, m/s^2, rad, rad/s, seconds.
+// frozen, and the resume goes on from the frozen state as if the pause had not been: an input
+// that changed meanwhile is an onset at the resume. Units: m, m/s, m/s^2, rad, rad/s, seconds.
 #pragma once
 
 #include <Eigen/Core>

@@ -174,17 +174,20 @@ TEST_CASE("non-finite input never reaches the output: the last valid state is he
   CHECK(faulty.fault_count == static_cast<std::uint64_t>(faults));
 }
 
-TEST_CASE("pause freezes the pose and resume continues without a jump") {
+TEST_CASE("pause freezes the pose, and the resume goes on as if there had been no pause") {
   const WashoutParams p = washout_params(washout_yaml(3));
-  WashoutState s = make_washout_state(p);
+  WashoutState s = make_washout_state(p), plain = s;
   washout_step(p, s, at_rest());
+  washout_step(p, plain, at_rest());
   WashoutInput in = at_rest();
   in.f_head_b_mps2.x() = 2.0;
+  in.f_head_b_mps2.y() = -0.6;
   in.omega_b_radps.x() = 15.0 * deg;
   const WashoutOutput before = run(p, s, in, 0.8);
+  run(p, plain, in, 0.8);
   WashoutInput paused = in;
   paused.paused = true;
-  paused.f_head_b_mps2.x() = -3.0;  // the aircraft is repositioned while paused
+  paused.f_head_b_mps2.x() = -3.0;  // whatever comes while paused is not filtered
   paused.omega_b_radps.x() = -20.0 * deg;
   for (int n = 0; n < 80; ++n) {
     const WashoutOutput frozen = washout_step(p, s, paused);
@@ -192,17 +195,20 @@ TEST_CASE("pause freezes the pose and resume continues without a jump") {
     CHECK(frozen.pose.p_w_m == before.pose.p_w_m);
     CHECK(frozen.pose.roll_rad == before.pose.roll_rad);
   }
-  WashoutInput resumed = paused;
-  resumed.paused = false;
-  const WashoutOutput after = washout_step(p, s, resumed);
-  const double t = 1.0 / 40.0;
-  // Position moves at most by the held velocity plus half a frame of the held acceleration.
-  CHECK((after.pose.p_w_m - before.pose.p_w_m).norm() <=
-        before.v_w_mps.norm() * t + before.a_hp_w_mps2.norm() * t * t + 1e-12);
-  // Tilt moves at most at its rate limit; the rotational part at its last rate.
-  CHECK(std::abs(after.tilt_rad.y() - before.tilt_rad.y()) <= 3.0 * deg * t + 1e-12);
-  CHECK(std::abs(after.pose.roll_rad - before.pose.roll_rad) <=
-        (3.0 * deg + std::abs(before.omega_cue_b_radps.x())) * t + 1e-6);
+  // 20 s after the resume, frame by frame the same as the run that was never paused: the
+  // high-pass filters keep the memory that washes the integrators' velocity out. (Restarted
+  // at the resume, they lost it, and the head drifted on at the velocity it had.)
+  int differ = 0;
+  WashoutOutput a, b;
+  for (int n = 0; n < 800; ++n) {
+    a = washout_step(p, s, in);
+    b = washout_step(p, plain, in);
+    if (a.pose.p_w_m != b.pose.p_w_m || a.pose.roll_rad != b.pose.roll_rad ||
+        a.pose.pitch_rad != b.pose.pitch_rad)
+      ++differ;
+  }
+  CHECK(differ == 0);
+  CHECK(std::abs(a.pose.p_w_m.y()) < 1e-3);  // and back near neutral: no drift
 }
 
 TEST_CASE("the same IIR set gives the same motion at 40 Hz and 400 Hz") {
