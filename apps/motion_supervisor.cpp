@@ -55,21 +55,32 @@ void MotionSupervisor::begin_transition(MotionState next, const platform::Pose& 
   from_ = last_;
   from_velocity_ = velocity_;
   to_ = to;
+  target_start_ = to;
+  target_velocity_.setZero();
+  blend_into_cue_ = false;
+  power_ = brake_power;
   elapsed_s_ = 0.0;
   duration_s_ = std::max(duration_s, 1e-9);
 }
 
+void MotionSupervisor::begin_blend(double duration_s, const Vector6d& cue_velocity) {
+  begin_transition(MotionState::engaging, platform::Pose{}, duration_s);
+  blend_into_cue_ = true;
+  power_ = blend_brake_power;
+  target_start_ = cue_;
+  target_velocity_ = cue_velocity;
+  // No cue seen yet (an engage before the first frame): the first frame's cue anchors it.
+  anchor_on_first_step_ = !cue_seen_;
+}
+
 void MotionSupervisor::engage() {
   if (state_ != MotionState::parked) return;
-  begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
-  blend_into_cue_ = true;
+  begin_blend(timing_.engage_s, cue_velocity_);
 }
 
 void MotionSupervisor::park() {
   if (state_ == MotionState::parked || state_ == MotionState::parking) return;
   begin_transition(MotionState::parking, park_pose_, timing_.park_s);
-  blend_into_cue_ = false;
-  pause_pending_ = false;
   blend_on_resume_ = false;
 }
 
@@ -81,30 +92,27 @@ void MotionSupervisor::begin_hold(const Vector6d& velocity) {
 }
 
 void MotionSupervisor::pause() {
-  if (state_ == MotionState::running) {
-    state_ = MotionState::paused;
-    begin_hold(velocity_);
-  }
-  // Rising to a frozen cue is already a hold at its end: the pause takes over there.
-  if (state_ == MotionState::engaging) pause_pending_ = true;
+  if (state_ != MotionState::running && state_ != MotionState::engaging) return;
+  // A rise or a blend under way stops where its brake brings it; the resume finishes it.
+  resume_blend_s_ = state_ == MotionState::engaging ? timing_.engage_s : timing_.pause_s;
+  blend_on_resume_ = state_ == MotionState::engaging;
+  // The washout freezes with the aircraft and, resumed, goes on at the cue's velocity now.
+  paused_cue_velocity_ = cue_velocity_;
+  state_ = MotionState::paused;
+  begin_hold(velocity_);
 }
 
 void MotionSupervisor::resume() {
-  if (state_ == MotionState::paused) {
-    state_ = MotionState::running;
-    if (blend_on_resume_) {
-      // Held somewhere else than the cue (restart_from): blend into it over the engage time.
-      begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
-      blend_into_cue_ = true;
-    } else if (!hold_velocity_.isZero()) {
-      // Braked past the frozen cue: back into it, from the brake's state, over pause_s.
-      begin_transition(MotionState::engaging, platform::Pose{}, timing_.pause_s);
-      blend_into_cue_ = true;
-    }
-    // Otherwise the hold is the frozen washout's cue: following it again is continuous.
+  if (state_ != MotionState::paused) return;
+  state_ = MotionState::running;
+  const bool cue_moves = paused_cue_velocity_.lpNorm<Eigen::Infinity>() > still_speed;
+  // A hold that came at rest on a cue at rest is the cue: following it again is continuous.
+  // Otherwise (braked past the frozen cue, a cue that goes on moving, an unfinished rise or
+  // a restart elsewhere) blend from the hold into the cue.
+  if (blend_on_resume_ || !hold_velocity_.isZero() || cue_moves) {
+    begin_blend(resume_blend_s_, paused_cue_velocity_);
   }
   blend_on_resume_ = false;
-  pause_pending_ = false;
 }
 
 void MotionSupervisor::input_lost() {
@@ -113,24 +121,13 @@ void MotionSupervisor::input_lost() {
   if (state_ == MotionState::running || state_ == MotionState::paused ||
       state_ == MotionState::engaging) {
     begin_transition(MotionState::washing_out, platform::Pose{}, timing_.washout_s);
-    blend_into_cue_ = false;
-    pause_pending_ = false;
+    blend_on_resume_ = false;
   }
 }
 
 void MotionSupervisor::input_restored() {
-  if (state_ == MotionState::washing_out) {
-    // Blend from where the platform is back into the live cue.
-    begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
-    blend_into_cue_ = true;
-  }
-}
-
-platform::Pose MotionSupervisor::braked_start() const {
-  const double u = std::clamp(elapsed_s_ / duration_s_, 0.0, 1.0);
-  double ease = 1.0;  // (1 - u)^k
-  for (int i = 0; i < brake_power; ++i) ease *= 1.0 - u;
-  return as_pose(as_vector(from_) + from_velocity_ * (u * duration_s_ * ease));
+  // Blend from where the platform is back into the live cue.
+  if (state_ == MotionState::washing_out) begin_blend(timing_.engage_s, cue_velocity_);
 }
 
 void MotionSupervisor::restart_from(const platform::Pose& at) {
@@ -143,13 +140,11 @@ void MotionSupervisor::restart_from(const platform::Pose& at) {
       break;
     case MotionState::paused:  // held where the platform is; the resume blends from there
       blend_on_resume_ = true;
+      resume_blend_s_ = timing_.engage_s;
       begin_hold(Vector6d::Zero());
       break;
     case MotionState::running:
-    case MotionState::engaging:
-      begin_transition(MotionState::engaging, platform::Pose{}, timing_.engage_s);
-      blend_into_cue_ = true;
-      break;
+    case MotionState::engaging: begin_blend(timing_.engage_s, cue_velocity_); break;
     case MotionState::washing_out:
       begin_transition(MotionState::washing_out, platform::Pose{}, timing_.washout_s);
       break;
@@ -159,10 +154,22 @@ void MotionSupervisor::restart_from(const platform::Pose& at) {
 
 platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
   const platform::Pose before = last_;
+  if (dt_s > 0.0 && as_vector(cue).allFinite()) {
+    cue_velocity_ =
+        cue_seen_ ? Vector6d((as_vector(cue) - as_vector(cue_)) / dt_s) : Vector6d::Zero();
+    cue_ = cue;
+    cue_seen_ = true;
+  } else {
+    cue_velocity_.setZero();
+  }
+  if (anchor_on_first_step_ && blend_into_cue_ && cue_seen_) {
+    target_start_ = cue_;
+    target_velocity_.setZero();
+    anchor_on_first_step_ = false;
+  }
   switch (state_) {
     case MotionState::parked: last_ = park_pose_; break;
-    case MotionState::paused: {  // brake to the hold, then hold
-      if (hold_elapsed_s_ >= timing_.pause_s || hold_velocity_.isZero()) break;
+    case MotionState::paused: {  // brake to the hold, then hold: a fixed pose once at rest
       hold_elapsed_s_ = std::min(hold_elapsed_s_ + dt_s, timing_.pause_s);
       const double u = timing_.pause_s > 0.0 ? hold_elapsed_s_ / timing_.pause_s : 1.0;
       const double rest = 1.0 - u;
@@ -175,15 +182,17 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
     case MotionState::washing_out:
     case MotionState::parking: {
       elapsed_s_ += dt_s;
-      const double s = smooth_step(elapsed_s_ / duration_s_);
-      last_ = platform::interpolate(braked_start(), blend_into_cue_ ? cue : to_, s);
+      const double u = std::clamp(elapsed_s_ / duration_s_, 0.0, 1.0);
+      double ease = 1.0;  // (1 - u)^k
+      for (int i = 0; i < power_; ++i) ease *= 1.0 - u;
+      // The target, and the offset from it that fades: where the move began and how much
+      // faster than the target it moved, braked by g.
+      const Vector6d target = as_vector(blend_into_cue_ ? cue : to_);
+      const Vector6d offset = as_vector(from_) - as_vector(target_start_) +
+                              (from_velocity_ - target_velocity_) * (u * duration_s_ * ease);
+      last_ = as_pose(target + (1.0 - smooth_step(u)) * offset);
       if (elapsed_s_ >= duration_s_) {
-        if (state_ == MotionState::engaging) {
-          state_ = pause_pending_ ? MotionState::paused : MotionState::running;
-          // The rise ends at rest on the frozen cue: the hold is there.
-          if (pause_pending_) begin_hold(Vector6d::Zero());
-          pause_pending_ = false;
-        }
+        if (state_ == MotionState::engaging) state_ = MotionState::running;
         if (state_ == MotionState::parking) state_ = MotionState::parked;
         // washing_out stays at neutral until the input returns or the run parks.
         if (state_ == MotionState::washing_out) {

@@ -3,18 +3,21 @@
 //
 //   parked --engage--> engaging --(done)--> running <--pause/resume--> paused
 //   running, paused or engaging --input lost for hold_s--> washing out (to neutral, stays)
-//   a pause while engaging completes the rise (to the frozen cue), then holds: paused
+//   a pause while engaging brakes the rise to a hold; the resume finishes it
 //   any --park (SIGINT, SIGTERM, fault, end of run)--> parking --(done)--> parked
 //
-// A transition over T from pose A, moving at v0, to a target B (at rest, or the moving
-// cue it blends into) follows
-//     P(t) = (1 - s(u)) (A + v0 g(t)) + s(u) B,   u = t / T,
-//     s(u) = 3u^2 - 2u^3,   g(t) = t (1 - u)^k,   k = brake_power,
+// A transition over T from pose A, moving at v0, to a target B(t) (a pose at rest, or the
+// moving cue it blends into, B(0) = B0 moving at vB0) follows
+//     P(t) = B(t) + (1 - s(u)) (A - B0 + (v0 - vB0) g(t)),   u = t / T,
+//     s(u) = 3u^2 - 2u^3,   g(t) = t (1 - u)^k,   k = brake_power (blend_brake_power),
 // so the pose and its velocity are continuous at both ends: the platform neither jumps nor
-// stops dead when a park or a wash-out begins while it moves, and arrives at the target's
-// own velocity. The brake term g starts at v0 and eases it to zero: on its own it
-// decelerates at 2 k v0 / T at first and carries the pose at most T/(k+1) (k/(k+1))^k v0
-// (0.0567 T v0) beyond the smooth-step's path from A to B. A and v0 are the pose the
+// stops dead when a park or a wash-out begins while it moves, and arrives on the target
+// at the target's own velocity. (For a target at rest, P = (1 - s)(A + v0 g) + s B.) The
+// brake term g carries the velocity relative to the target and eases it to zero: on its
+// own it decelerates at 2 k (v0 - vB0) / T at first and carries the pose at most
+// T/(k+1) (k/(k+1))^k |v0 - vB0| (k = 6: 0.0567 T |v0 - vB0|; k = 2: 0.148 T |v0 - vB0|)
+// beyond the smooth-step's path; a platform that moves with the cue it blends into is not
+// slowed at all. A and v0 are the pose the
 // platform was commanded last, after the limits (commanded()), and its velocity over the
 // last frame: not the request, which the limiter may have held back or turned around at
 // the edge of the workspace. Where the platform is restarted (restart_from) it is taken at
@@ -22,9 +25,11 @@
 //
 // A pause holds the platform (thesis 8.5.5) where a brake from its velocity brings it to
 // rest over pause_s: P(t) = A + v0 T (1 - (1 - u)^3) / 3, which decelerates at 2 v0 / T at
-// first and stops v0 T / 3 past A. The washout is frozen at A meanwhile, so the resume
-// blends from the hold back into the cue over pause_s (a pause that came at rest holds at
-// A exactly, and its resume follows the cue at once). The supervisor works in
+// first and stops v0 T / 3 past A, and then holds that pose fixed. The washout is frozen
+// meanwhile and, resumed, goes on at the velocity its cue had when the pause came, so the
+// resume blends from the hold into the cue over pause_s (over engage_s if the pause cut a
+// rise or a blend short). A pause at rest on a cue at rest holds exactly where it came, and
+// its resume follows the cue at once. The supervisor works in
 // platform poses relative to neutral and leaves limits and inverse kinematics to the platform
 // library, which still clamps whatever comes out of here.
 #pragma once
@@ -47,8 +52,12 @@ struct MotionTiming {
   double pause_s = 0.5;    // a pause's brake to rest, and its resume's blend into the cue
 };
 
-// The exponent k of the brake term g(t) = t (1 - t/T)^k above.
+// The exponent k of the brake term g(t) = t (1 - t/T)^k above: for a move to a pose at
+// rest (a park, a wash-out), where it bounds how far the platform carries on; and for a
+// blend into the moving cue, where the smooth-step takes the platform onto the cue anyway
+// and k = 2 eases the velocity difference over the whole blend (at first 4 dv / T).
 inline constexpr int brake_power = 6;
+inline constexpr int blend_brake_power = 2;
 
 class MotionSupervisor {
  public:
@@ -79,8 +88,8 @@ class MotionSupervisor {
 
  private:
   void begin_transition(MotionState next, const platform::Pose& to, double duration_s);
-  // The start of the transition under way, with its brake term, at its elapsed time.
-  platform::Pose braked_start() const;
+  // A transition into the moving cue, from the cue of the last frame moving at cue_velocity.
+  void begin_blend(double duration_s, const Eigen::Matrix<double, 6, 1>& cue_velocity);
   // A pause's hold begins here: braked to rest from `velocity` over pause_s.
   void begin_hold(const Eigen::Matrix<double, 6, 1>& velocity);
 
@@ -93,10 +102,20 @@ class MotionSupervisor {
   platform::Pose commanded_;  // the last pose commanded() gave
   platform::Pose from_, to_;
   Eigen::Matrix<double, 6, 1> from_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  // The target where the transition began, and its velocity then (B0, vB0 above).
+  platform::Pose target_start_;
+  Eigen::Matrix<double, 6, 1> target_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  int power_ = brake_power;  // k of the transition under way
+  // The cue of the last frame, and its velocity over that frame.
+  platform::Pose cue_;
+  Eigen::Matrix<double, 6, 1> cue_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  bool cue_seen_ = false;
+  bool anchor_on_first_step_ = false;  // a blend begun before any cue was seen
+  Eigen::Matrix<double, 6, 1> paused_cue_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  double resume_blend_s_ = 0.0;  // how long the resume's blend into the cue takes
   double elapsed_s_ = 0.0, duration_s_ = 0.0;
   bool blend_into_cue_ = false;   // engaging / resuming: the target is the moving cue
-  bool pause_pending_ = false;    // paused while engaging
-  bool blend_on_resume_ = false;  // restarted while paused: the resume blends into the cue
+  bool blend_on_resume_ = false;  // the resume must blend (a restart, an unfinished rise)
   // A pause's brake: from where and how fast it began, and how long it has run.
   platform::Pose hold_from_;
   Eigen::Matrix<double, 6, 1> hold_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();

@@ -105,23 +105,42 @@ TEST_CASE("an input lost while engaging washes out from the blend, whichever eng
   lose_midway();
 }
 
-TEST_CASE("a pause while engaging completes the rise, then holds until resumed") {
-  MotionSupervisor m(lowered(), {1.0, 1.0, 0.5});
+TEST_CASE("a pause while engaging brakes the rise to a hold, and the resume finishes it") {
+  const double dt = 0.025;
+  MotionSupervisor m(lowered(), {1.0, 1.0, 0.5, 0.5});
   Pose cue;
   cue.pitch_rad = 0.04;
   m.engage();
-  for (int i = 0; i < 10; ++i) m.step(cue, 0.025);
-  m.pause();  // the simulator freezes the washout: the cue no longer moves
-  Pose p;
-  for (int i = 0; i < 40; ++i) p = m.step(cue, 0.025);
+  Pose p, before;
+  for (int i = 0; i < 10; ++i) {  // a quarter of the 1 s rise
+    before = p;
+    p = m.step(cue, dt);
+  }
+  double v = (p.p_w_m.z() - before.p_w_m.z()) / dt;
+  const double v0 = std::abs(v);
+  REQUIRE(v0 > 0.03);  // rising at about 5 cm/s
+  m.pause();           // the simulator freezes the washout: the cue no longer moves
+  double max_dv = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    before = p;
+    p = m.step(cue, dt);
+    const double nv = (p.p_w_m.z() - before.p_w_m.z()) / dt;
+    max_dv = std::max(max_dv, std::abs(nv - v));
+    v = nv;
+  }
   CHECK(m.state() == MotionState::paused);
-  CHECK(distance(p, cue) < 1e-12);
-  Pose moved = cue;
-  moved.pitch_rad = 0.2;
-  CHECK(m.step(moved, 0.025).pitch_rad == doctest::Approx(0.04));  // held
+  CHECK(max_dv <= 2.0 * v0 / 0.5 * dt * (1.0 + 1e-9));  // the pause's brake, 2 v0 / T
+  // Held short of the cue, part-way up from the park pose (5 cm below neutral), at rest.
+  CHECK(p.p_w_m.z() > 0.01);
+  CHECK(p.p_w_m.z() < 0.05);
+  CHECK(distance(m.step(cue, dt), p) == 0.0);
+  // The resume finishes the rise into the cue over the engage time, smoothly.
   m.resume();
+  CHECK(m.state() == MotionState::engaging);
+  const Path rest = walk(m, cue, dt, 40, p);
   CHECK(m.state() == MotionState::running);
-  CHECK(m.step(moved, 0.025).pitch_rad == doctest::Approx(0.2));
+  CHECK(distance(rest.last, cue) < 1e-12);
+  CHECK(rest.max_step < 1.5 * (0.05 + 0.04) / 1.0 * dt);
 }
 
 TEST_CASE("restart_from: each state goes on from where the platform really is, without a jump") {
@@ -333,9 +352,11 @@ TEST_CASE("a pause while the platform moves brakes it to a hold, and the resume 
   const Track back = track(m, cue, speed, dt, 20, {current, 0.0});
   CHECK(m.state() == MotionState::running);
   CHECK(distance(back.at, cue) < 1e-12);
-  // The smooth-step's 6 d / T^2 over the hold's offset d = v0 T / 3 (2v0/T), its 1.5 / T
-  // times the cue's v0 (3 v0 / T): a frame's change of velocity under 5 v0 dt / T.
-  CHECK(back.max_dv < 5.0 * speed / T * dt);
+  // From P = B + (1 - s)(e0 + dv g), k = 2: |P''| <= 2k |dv| / T + 2 (1.5 / T) |dv| +
+  // (6 / T^2)(|e0| + 0.148 T |dv|), with the hold's offset e0 = v0 T / 3 and dv = -v0 (at
+  // rest, to catch the cue that moves on at v0): 9.9 v0 / T. Following at once would be a
+  // change of all of v0 in one frame.
+  CHECK(back.max_dv <= 9.9 * speed / T * dt);
 }
 
 TEST_CASE("a pause at rest holds exactly where it came, and its resume follows at once") {
