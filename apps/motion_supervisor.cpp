@@ -1,13 +1,11 @@
 #include "apps/motion_supervisor.hpp"
 
-#include "platform/feasibility.hpp"
-
 #include <algorithm>
 
 namespace aw::apps {
 namespace {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Vector6d = MotionSupervisor::Rate;
 
 // Slower than this (m/s, rad/s) is at rest for a pause's hold.
 constexpr double still_speed = 1e-6;

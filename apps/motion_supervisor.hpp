@@ -61,13 +61,16 @@ inline constexpr int blend_brake_power = 2;
 
 class MotionSupervisor {
  public:
+  // A pose's rate of change: x, y, z [m/s], roll, pitch, yaw [rad/s].
+  using Rate = Eigen::Matrix<double, 6, 1>;
+
   // park_pose: the resting pose relative to neutral (e.g. fully lowered).
   MotionSupervisor(platform::Pose park_pose, MotionTiming timing);
 
   void engage();          // from parked: rise to neutral, then follow the cue
   void park();            // from any state: go to the park pose
-  void pause();           // hold the current pose (running; engaging: once risen)
-  void resume();          // continue from the held pose without a jump
+  void pause();           // brake to a hold (running or engaging)
+  void resume();          // blend from the hold back into the cue (or follow it at once)
   void input_lost();      // the cue source is gone: wash out to neutral
   void input_restored();  // back to following the cue
   // The platform is known to be at `at`, not where the last frames asked (its actuators
@@ -89,36 +92,35 @@ class MotionSupervisor {
  private:
   void begin_transition(MotionState next, const platform::Pose& to, double duration_s);
   // A transition into the moving cue, from the cue of the last frame moving at cue_velocity.
-  void begin_blend(double duration_s, const Eigen::Matrix<double, 6, 1>& cue_velocity);
+  void begin_blend(double duration_s, const Rate& cue_velocity);
   // A pause's hold begins here: braked to rest from `velocity` over pause_s.
-  void begin_hold(const Eigen::Matrix<double, 6, 1>& velocity);
+  void begin_hold(const Rate& velocity);
 
   platform::Pose park_pose_;
   MotionTiming timing_;
   MotionState state_ = MotionState::parked;
-  platform::Pose last_;  // last pose commanded (after the limits, where commanded() says)
-  // Its velocity over the last frame: x, y, z [m/s], roll, pitch, yaw [rad/s].
-  Eigen::Matrix<double, 6, 1> velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
-  platform::Pose commanded_;  // the last pose commanded() gave
+  platform::Pose last_;           // last pose commanded (after the limits, where commanded() says)
+  Rate velocity_ = Rate::Zero();  // its velocity over the last frame
+  platform::Pose commanded_;      // the last pose commanded() gave
   platform::Pose from_, to_;
-  Eigen::Matrix<double, 6, 1> from_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Rate from_velocity_ = Rate::Zero();
   // The target where the transition began, and its velocity then (B0, vB0 above).
   platform::Pose target_start_;
-  Eigen::Matrix<double, 6, 1> target_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Rate target_velocity_ = Rate::Zero();
   int power_ = brake_power;  // k of the transition under way
   // The cue of the last frame, and its velocity over that frame.
   platform::Pose cue_;
-  Eigen::Matrix<double, 6, 1> cue_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Rate cue_velocity_ = Rate::Zero();
   bool cue_seen_ = false;
   bool anchor_on_first_step_ = false;  // a blend begun before any cue was seen
-  Eigen::Matrix<double, 6, 1> paused_cue_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Rate paused_cue_velocity_ = Rate::Zero();
   double resume_blend_s_ = 0.0;  // how long the resume's blend into the cue takes
   double elapsed_s_ = 0.0, duration_s_ = 0.0;
   bool blend_into_cue_ = false;   // engaging / resuming: the target is the moving cue
   bool blend_on_resume_ = false;  // the resume must blend (a restart, an unfinished rise)
   // A pause's brake: from where and how fast it began, and how long it has run.
   platform::Pose hold_from_;
-  Eigen::Matrix<double, 6, 1> hold_velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Rate hold_velocity_ = Rate::Zero();
   double hold_elapsed_s_ = 0.0;
 };
 

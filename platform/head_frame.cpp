@@ -29,9 +29,10 @@ Eigen::Vector3d head_position_w_m(const Geometry& geometry, const Pose& pose) {
 }
 
 Pose head_pose_from(const Geometry& geometry, const Pose& pose) {
+  // pose_from_head's p = p_neutral + d + (I - R) h_b, solved for d.
+  const Eigen::Vector3d& h = geometry.head_offset_b_m;
   Pose head = pose;
-  head.p_w_m =
-      head_position_w_m(geometry, pose) - head_position_w_m(geometry, neutral_pose(geometry));
+  head.p_w_m = displacement_from_neutral(geometry, pose) + rotation_wb(pose) * h - h;
   return head;
 }
 
