@@ -10,9 +10,11 @@ using Vector6d = MotionSupervisor::Rate;
 // Slower than this (m/s, rad/s) is at rest for a pause's hold.
 constexpr double still_speed = 1e-6;
 
+// The quintic smooth-step: its first and second derivatives vanish at both ends, so a
+// move neither starts nor ends with a step of acceleration.
 double smooth_step(double u) {
   u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3.0 - 2.0 * u);
+  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
 
 Vector6d as_vector(const platform::Pose& p) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "apps/motion_supervisor.hpp"
 
@@ -49,8 +50,35 @@ TEST_CASE("engage rises from park to the cue without a jump, then follows the cu
   const Path rise = walk(m, cue, dt, 200, lowered());
   CHECK(m.state() == MotionState::running);
   CHECK(distance(rise.last, cue) < 1e-12);
-  // A smooth-step over 3 s from 5 cm: peak speed 1.5 * 0.05 / 3 m/s -> per frame at 40 Hz.
-  CHECK(rise.max_step < 1.5 * (0.05 + 0.02) / 3.0 * dt * 1.01);
+  // A smooth-step over 3 s from 5 cm: peak speed 1.875 * 0.05 / 3 m/s -> per frame at 40 Hz.
+  CHECK(rise.max_step < 1.875 * (0.05 + 0.02) / 3.0 * dt * 1.01);
+  CHECK(rise.max_step > 1.875 * (0.05 + 0.02) / 3.0 * dt * 0.99);
+}
+
+TEST_CASE("a move from rest to rest starts and ends without a step of acceleration") {
+  // The rise from park: 5 cm over 3 s, at 32 Hz (a frame time that adds up to 3 s
+  // exactly). A cubic smooth-step would start and end at its peak acceleration,
+  // 6 * 0.05 / 9 = 33 mm/s^2; the quintic's is 60 u (1 - u) (1 - 2u) * 0.05 / 9, which
+  // grows from zero: a frame (u = 1/96) from either end it is 0.625 * 0.05 / 9, 11 % of
+  // its peak (the second difference over two frames reads it 3.6 % low).
+  MotionSupervisor m(lowered(), {3.0, 3.0, 2.0});
+  const double dt = 1.0 / 32.0;
+  const Pose cue;
+  m.engage();
+  std::vector<double> z{lowered().p_w_m.z()};
+  while (m.state() != MotionState::running) z.push_back(m.step(cue, dt).p_w_m.z());
+  for (int i = 0; i < 3; ++i) z.push_back(m.step(cue, dt).p_w_m.z());
+  REQUIRE(z.size() == 100);  // where it began, 96 frames of the rise, three on the cue
+  const auto accel = [&](std::size_t k) { return (z[k + 1] - 2.0 * z[k] + z[k - 1]) / (dt * dt); };
+  const double peak = 10.0 / std::sqrt(3.0) * 0.05 / 9.0;  // at u = (3 -+ sqrt 3) / 6
+  double largest = 0.0;
+  for (std::size_t k = 1; k + 1 < z.size(); ++k) largest = std::max(largest, std::abs(accel(k)));
+  CHECK(largest == doctest::Approx(peak).epsilon(0.01).scale(0));
+  const double one_frame_in = 60.0 / 96.0 * 0.05 / 9.0;
+  CHECK(std::abs(accel(1)) == doctest::Approx(one_frame_in).epsilon(0.05).scale(0));
+  CHECK(std::abs(accel(95)) == doctest::Approx(one_frame_in).epsilon(0.05).scale(0));
+  CHECK(std::abs(accel(96)) < 0.02 * peak);  // arriving on the cue
+  CHECK(accel(98) == 0.0);                   // on the cue, at rest
 }
 
 TEST_CASE("pause holds the pose and resume continues from it") {
@@ -140,7 +168,7 @@ TEST_CASE("a pause while engaging brakes the rise to a hold, and the resume fini
   const Path rest = walk(m, cue, dt, 40, p);
   CHECK(m.state() == MotionState::running);
   CHECK(distance(rest.last, cue) < 1e-12);
-  CHECK(rest.max_step < 1.5 * (0.05 + 0.04) / 1.0 * dt);
+  CHECK(rest.max_step < 1.875 * (0.05 + 0.04) / 1.0 * dt);
 }
 
 TEST_CASE("restart_from: each state goes on from where the platform really is, without a jump") {
@@ -165,7 +193,7 @@ TEST_CASE("restart_from: each state goes on from where the platform really is, w
   CHECK(follow.state() == MotionState::running);
   CHECK(distance(back.last, cue) < 1e-12);
   // The smooth-step's peak speed over 0.1 s from 0.05 rad, per frame.
-  CHECK(back.max_step <= 1.5 * 0.05 / 0.1 * dt * 1.01);
+  CHECK(back.max_step <= 1.875 * 0.05 / 0.1 * dt * 1.01);
 
   // Paused: held where the platform is, not where it was asked to be; the resume then
   // blends from there into the cue, which the frozen washout still holds at 0.1 rad.
@@ -177,7 +205,7 @@ TEST_CASE("restart_from: each state goes on from where the platform really is, w
   paused.resume();
   CHECK(paused.state() == MotionState::engaging);
   const Path resumed = walk(paused, cue, dt, 40, held);
-  CHECK(resumed.max_step <= 1.5 * 0.05 / 0.1 * dt * 1.01);
+  CHECK(resumed.max_step <= 1.875 * 0.05 / 0.1 * dt * 1.01);
   CHECK(distance(resumed.last, cue) < 1e-12);
   // A plain pause and resume still follows the cue at once: nothing to blend from.
   MotionSupervisor plain = running();
@@ -393,7 +421,7 @@ TEST_CASE("a park starts from the pose the platform was commanded, not the reque
   }
   m.park();
   const Pose first = m.step(cue, dt);
-  // The smooth-step's first frame from rest moves 3 (dt/T)^2 of the way: 4 um of the 2 cm.
+  // The smooth-step's first frame from rest moves 10 (dt/T)^3 of the way: 11 nm of the 2 cm.
   CHECK(std::abs(first.p_w_m.x() - held.p_w_m.x()) < 1e-5);
   // Without commanded() the supervisor's own last pose (the request) stands for it.
   MotionSupervisor own(lowered(), {0.5, 3.0, 2.0});
