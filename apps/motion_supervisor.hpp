@@ -9,21 +9,22 @@
 // A transition over T from pose A, moving at v0, to a target B(t) (a pose at rest, or the
 // moving cue it blends into, B(0) = B0 moving at vB0) follows
 //     P(t) = B(t) + (1 - s(u)) (A - B0 + (v0 - vB0) g(t)),   u = t / T,
-//     s(u) = 10u^3 - 15u^4 + 6u^5,   g(t) = t (1 - u)^k,   k = brake_power (blend_brake_power),
+//     s(u) = 10u^3 - 15u^4 + 6u^5,   g(t) = t (1 - u)^k,
+//     k = brake_power (blend_brake_power),
 // so the pose and its velocity are continuous at both ends: the platform neither jumps nor
 // stops dead when a park or a wash-out begins while it moves, and arrives on the target
 // at the target's own velocity. s has no acceleration at its ends either (its peak speed
 // is 1.875 |A - B0| / T, at u = 1/2), so a move from rest to rest is free of steps of
-// acceleration; the brake term's own is the one it needs to take up v0 - vB0. (For a target at
-// rest, P = (1 - s)(A + v0 g) + s B.) The brake term g carries the velocity relative to the target
-// and eases it to zero: on its own it decelerates at 2 k (v0 - vB0) / T at first and carries the
-// pose at most T/(k+1) (k/(k+1))^k |v0 - vB0| (k = 6: 0.0567 T |v0 - vB0|; k = 2: 0.148 T |v0 -
-// vB0|) beyond the smooth-step's path; a platform that moves with the cue it blends into is not
-// slowed at all. A and v0 are the pose the
-// platform was commanded last, after the limits (commanded()), and its velocity over the
-// last frame: not the request, which the limiter may have held back or turned around at
-// the edge of the workspace. Where the platform is restarted (restart_from) it is taken at
-// rest, as the limiter takes it.
+// acceleration; the brake term's is the one it needs to take up v0 - vB0. (For a target
+// at rest, P = (1 - s)(A + v0 g) + s B.) The brake term g carries the velocity relative
+// to the target and eases it to zero: on its own it decelerates at 2 k (v0 - vB0) / T at
+// first and carries the pose at most T/(k+1) (k/(k+1))^k |v0 - vB0| (k = 6:
+// 0.0567 T |v0 - vB0|; k = 2: 0.148 T |v0 - vB0|) beyond the smooth-step's path; a
+// platform that moves with the cue it blends into is not slowed at all. A and v0 are the
+// pose the platform was commanded last, after the limits (commanded()), and its velocity
+// over the last frame: not the request, which the limiter may have held back or turned
+// around at the edge of the workspace. Where the platform is restarted (restart_from) it
+// is taken at rest, as the limiter takes it.
 //
 // A pause holds the platform (thesis 8.5.5) where a brake from its velocity brings it to
 // rest over pause_s: P(t) = A + v0 T (1 - (1 - u)^3) / 3, which decelerates at 2 v0 / T at
