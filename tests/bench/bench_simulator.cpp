@@ -9,7 +9,11 @@
 // where the same events are spread over 12.5 times as many frames.
 //
 // Counters: p50_us, p99_us, max_us (per-frame wall time over all frames of all
-// iterations; a loaded machine shows its preemptions in max_us), over_20us_pct (the share
+// iterations; a loaded machine shows its preemptions in max_us), p99_least_us (the p99
+// over the scenario's frames of each frame's least wall time across the iterations: the
+// runs are deterministic, so frame k does the same work in each, and a host's
+// interruption, which seldom hits the same frame twice, drops out; 0 with one
+// iteration, or if the work of a frame differed between iterations), over_20us_pct (the share
 // of frames over 20 us), mean_us (mean wall time per frame), heavy_pct (the share of
 // frames whose integration took more than two steps or a Jacobian: what the integrator,
 // not the host, makes slow; it does not move with the load), and per run the
@@ -44,6 +48,9 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
   if (bench.range(0) > 0) scenario.rate_hz = static_cast<double>(bench.range(0));
   const RunSetup setup = load_run_setup(scenario);
   std::vector<double> frame_s;
+  std::vector<double> least_s;                      // per frame index, over the iterations
+  std::vector<aw::aircraft::IntegratorStats> work;  // per frame index, the first iteration's
+  bool same_work = true;
   long frames = 0;
   long restarts = 0;
   long steps = 0;
@@ -58,6 +65,16 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
     bench.ResumeTiming();
     frames += aw::bench::run_frames(sim, [&](const aw::bench::FrameCost& f) {
       frame_s.push_back(f.wall_s);
+      const auto k = static_cast<std::size_t>(f.index);
+      if (k >= least_s.size()) {
+        least_s.push_back(f.wall_s);
+        work.push_back(f.work);
+      } else {
+        least_s[k] = std::min(least_s[k], f.wall_s);
+        same_work = same_work && work[k].steps == f.work.steps &&
+                    work[k].rhs_evaluations == f.work.rhs_evaluations &&
+                    work[k].jacobian_evaluations == f.work.jacobian_evaluations;
+      }
       if (aw::bench::heavy(f)) ++heavy;
     });
     restarts += sim.integrator_stats().reinits;
@@ -70,6 +87,8 @@ void run_scenario(benchmark::State& bench, const std::string& file) {
   bench.counters["p50_us"] = percentile(frame_s, 0.50) * 1e6;
   bench.counters["p99_us"] = percentile(frame_s, 0.99) * 1e6;
   bench.counters["max_us"] = percentile(frame_s, 1.0) * 1e6;
+  bench.counters["p99_least_us"] =
+      bench.iterations() > 1 && same_work ? percentile(least_s, 0.99) * 1e6 : 0.0;
   // The share of frames over the 20 us budget: a p99 under it needs this under 1 %.
   const auto over =
       std::count_if(frame_s.begin(), frame_s.end(), [](double s) { return s > 20e-6; });

@@ -2,18 +2,20 @@
 // Simulator::frame and the integrator's work in it, the heaviest first. Run from the
 // repository root:
 //
-//   ./build/release/tests/bench/frame_profile data/scenarios/landing.yaml [rate_hz] [top]
+//   ./build/release/tests/bench/frame_profile data/scenarios/landing.yaml [rate_hz] [top] [runs]
 //
 // prints the `top` (default 20) frames of the scenario (at its own rate, or rate_hz > 0)
-// with the most wall time, each with its start time, steps, right-hand sides, Jacobians
-// computed and reused, Newton matrix setups, error-test failures, restarts and root
-// returns; then the number of frames the integrator makes heavy (more than two steps or
-// a Jacobian: bench_simulator's heavy_pct) and the number over 20 us. Wall times move with
-// the host's load; the work columns do not.
+// with the most wall time (with runs > 1, each frame's least over that many runs of the
+// deterministic scenario: what the frame costs without the host's interruptions), each with its
+// start time, steps, right-hand sides, Jacobians computed and reused, Newton matrix setups,
+// error-test failures, restarts and root returns; then the number of frames the integrator makes
+// heavy (more than two steps or a Jacobian: bench_simulator's heavy_pct) and the number over 20 us.
+// Wall times move with the host's load; the work columns do not.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,8 +24,8 @@
 #include "tests/bench/scenario_frames.hpp"
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 4) {
-    std::fprintf(stderr, "usage: %s SCENARIO.yaml [rate_hz] [top]\n", argv[0]);
+  if (argc < 2 || argc > 5) {
+    std::fprintf(stderr, "usage: %s SCENARIO.yaml [rate_hz] [top] [runs]\n", argv[0]);
     return 2;
   }
   try {
@@ -31,10 +33,25 @@ int main(int argc, char** argv) {
     const double rate_hz = argc > 2 ? std::stod(argv[2]) : 0.0;
     if (rate_hz > 0.0) scenario.rate_hz = rate_hz;
     const std::size_t top = argc > 3 ? std::stoul(argv[3]) : 20;
-    aw::apps::Simulator sim(aw::apps::load_run_setup(scenario));
-    aw::bench::start_scenario(sim);
+    const int runs = argc > 4 ? std::max(std::stoi(argv[4]), 1) : 1;
+    const aw::apps::RunSetup setup = aw::apps::load_run_setup(scenario);
     std::vector<aw::bench::FrameCost> frames;
-    aw::bench::run_frames(sim, [&](const aw::bench::FrameCost& f) { frames.push_back(f); });
+    for (int run = 0; run < runs; ++run) {
+      aw::apps::Simulator sim(setup);
+      aw::bench::start_scenario(sim);
+      aw::bench::run_frames(sim, [&](const aw::bench::FrameCost& f) {
+        const auto k = static_cast<std::size_t>(f.index);
+        if (k >= frames.size()) {
+          frames.push_back(f);
+        } else if (f.work.steps != frames[k].work.steps ||
+                   f.work.rhs_evaluations != frames[k].work.rhs_evaluations) {
+          throw std::runtime_error("frame " + std::to_string(k) + " did other work in run " +
+                                   std::to_string(run + 1) + ": the scenario is not deterministic");
+        } else {
+          frames[k].wall_s = std::min(frames[k].wall_s, f.wall_s);
+        }
+      });
+    }
     if (frames.empty()) {
       std::printf("no frames\n");
       return 0;
