@@ -91,7 +91,9 @@ class ForceModel {
   virtual double span_m() const { return 0.0; }
 
   // Root functions the integrator should watch (e.g. a wheel touching the ground), so the
-  // step lands on the event instead of stepping over it. Values change sign at the event.
+  // step lands on the event instead of stepping over it. Values change sign at the event,
+  // and rise through zero where the model loses stiffness (a wheel leaving the ground:
+  // the integrator then drops the Jacobian it kept, which still has that stiffness).
   // They see the condition's geometry, kinematics and heights; its air data are left at
   // their defaults (the integrator evaluates roots at every step, and none needs them).
   virtual std::size_t root_count() const { return 0; }

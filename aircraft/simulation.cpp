@@ -38,8 +38,9 @@ constexpr double no_stop_s = 1e9;
 constexpr int adams_max_order = 6;
 
 // BDF: steps between difference-quotient Jacobians (CVODE's default is 51). A Jacobian
-// costs one right-hand side per state; a stale one only slows Newton's convergence, and
-// a convergence failure brings a fresh one. With a linear hold every frame ends on a
+// costs one right-hand side per state; a stale one less stiff than the model only slows
+// Newton's convergence, and a convergence failure brings a fresh one (one stiffer than
+// the model: see jacobian_reuse_age_s). With a linear hold every frame ends on a
 // step, so at 40 Hz the default evaluated one every 1.3 s, 2 % of the frames, each three
 // times the cost of a whole frame (bench_simulator, cruise: p99 31 us with 51, 8 us with
 // 1000).
@@ -47,12 +48,18 @@ constexpr long bdf_jacobian_steps = 1000;
 
 // BDF: a restart (CVodeReInit) makes CVODE ask for a new Jacobian at its first step,
 // though the state is the one the last Jacobian was taken near. So the first Jacobian
-// after a restart is the last one computed, if it is at most this old. Where the restart
-// is a contact's event, the kept one still has (or lacks) that contact's terms; if Newton
-// then fails to converge, CVODE shortens the step by 4 and asks again, and every retry of
-// a first step gets a fresh one. Measured on the rough-runway take-off (vibrations.yaml):
-// 10 Jacobians computed instead of 31, with 4262 steps instead of 4296 and 139 error-test
-// failures instead of 155.
+// after a restart is the last one computed, if it is at most this old. A Jacobian less
+// stiff than the model (one without a wheel that has touched down) is safe to start
+// from: Newton fails to converge with it, and CVODE shortens the step and asks again. One
+// stiffer than the model is not: its Newton matrix damps the corrections of the states
+// the lost stiffness acted on, and the iteration can pass its convergence test with the
+// step wrong. So the restart at a wheel's lift-off (a rising contact root) takes a fresh
+// one; and so does a restart made for a brake's release (brakes_released), whose
+// friction slope CVODE's own Jacobian, kept for up to bdf_jacobian_steps steps, would
+// still hold. Without the two, at 40 Hz the take-off stayed on its brakes 50 ms too long
+// and pitched up at 11 deg/s instead of 6.7, and the rough runway's lift-off turned the
+// heading by 0.4 deg: off the same runs at 1e-9 tolerances. Measured on the rough-runway
+// take-off (vibrations.yaml) before those two: 10 Jacobians computed instead of 31.
 constexpr double jacobian_reuse_age_s = 1.0;
 
 // IntegrationMethod::automatic: how far above the root-watch band (event_guard_m) the CG
@@ -66,6 +73,18 @@ void add_solver_counts(IntegratorStats& total, const IntegratorStats& more) {
   total.jacobian_evaluations += more.jacobian_evaluations;
   total.linear_solver_setups += more.linear_solver_setups;
   total.error_test_failures += more.error_test_failures;
+}
+
+// Whether a brake command has fallen to half or less of what it was when the kept
+// Jacobian was taken, counted from 0.05 (about mu_roll / (mu_brake - mu_roll)) so that
+// the tyres' friction slope, which the brake scales, has at least halved: 5 refreshes
+// over a whole release, none for a brake that is applied.
+bool brakes_released(const std::array<double, 2>& at_jacobian, const ControlInputs& now) {
+  const auto released = [](double was, double is) {
+    if (!std::isfinite(was) || !std::isfinite(is)) return false;
+    return std::clamp(was, 0.0, 1.0) + 0.05 > 2.0 * (std::clamp(is, 0.0, 1.0) + 0.05);
+  };
+  return released(at_jacobian[0], now.brake_left) || released(at_jacobian[1], now.brake_right);
 }
 
 bool all_finite(std::span<const double> x) {
@@ -145,6 +164,8 @@ struct Simulation::Callbacks {
     }
     sim->jacobian_.assign(j_data.begin(), j_data.end());
     sim->jacobian_t_s_ = t;
+    const ControlInputs u = sim->controls_at(t);
+    sim->jacobian_brakes_ = {u.brake_left, u.brake_right};
     return 0;
   }
 
@@ -402,7 +423,13 @@ bool Simulation::integrate_to(double t_s) {
       impacted_ = true;
       return false;
     }
-    restart();  // a force-model event: the right-hand side changes character here
+    // A force-model event: the right-hand side changes character here. Where a root
+    // rises (a wheel leaves the ground) the kept Jacobian still has the lost stiffness:
+    // not to be kept (see jacobian_reuse_age_s).
+    for (std::size_t i = 1; i < roots_found_.size(); ++i) {
+      if (roots_found_[i] > 0) jacobian_.clear();
+    }
+    restart();
   }
   t_ = t_s;
   return true;
@@ -458,6 +485,12 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls, ControlHo
   // ran past the frame's start (see the header). Under a linear hold the inputs are
   // continuous and every frame ends on a step: neither needs one.
   if (inputs_change && ((adams_ && !holding_linearly_) || solver_is_past(t_))) restart();
+  // BDF: brakes released since the last Jacobian leave it far stiffer than the tyres now
+  // are (see jacobian_reuse_age_s): a restart with a fresh one.
+  if (!adams_ && !jacobian_.empty() && brakes_released(jacobian_brakes_, controls_)) {
+    jacobian_.clear();
+    restart();
+  }
 
   const double t_start = t_;
   const std::span<double> y = span_of(y_.get());

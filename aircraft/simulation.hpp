@@ -62,6 +62,7 @@
 // lost, however far from the ground it happens.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -226,6 +227,8 @@ class Simulation {
   // empty when none was computed on the current state's trajectory.
   std::vector<double> jacobian_;
   double jacobian_t_s_ = 0.0;
+  // The brake commands (left, right) the last Jacobian was taken with (brakes_released).
+  std::array<double, 2> jacobian_brakes_{};
   bool reuse_jacobian_ = false;  // the next Jacobian CVODE asks for is the kept one
   long jacobians_reused_ = 0;
 

@@ -616,6 +616,111 @@ TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped osc
   }
 }
 
+namespace {
+
+// A body held level on the stiff spring-damper and pushed north by a constant force T
+// against a tyre's regularised friction, F_north = T - mu(b) N s(v / v_s),
+// s(x) = x / sqrt(1 + x^2), mu(b) = mu_roll + b (mu_brake - mu_roll), with the
+// SportStar's coefficients and slip speed and about its weight on the wheels. Braked, the
+// body creeps at about v_s / 2 and the friction's slope is mu N / v_s (1750 / s); released,
+// the wheel soon rolls faster than v_s and the slope falls to nearly zero.
+// m v' = T - mu(b) N s(v / v_s) is solved here, under either hold, by a fine RK4 of its own.
+struct BrakedBody {
+  static constexpr double thrust = 1000.0;
+  static constexpr double normal = 3000.0;
+  static constexpr double mu_roll = 0.03;
+  static constexpr double mu_brake = 0.7;
+  static constexpr double slip_mps = 0.002;
+  const DampedSpring spring;
+
+  static double friction(double brake, double v) {
+    const double x = v / slip_mps;
+    return (mu_roll + brake * (mu_brake - mu_roll)) * normal * x / std::sqrt(1.0 + x * x);
+  }
+  static double creep_mps() {  // T = mu_brake N s(v / v_s)
+    const double s = thrust / (mu_brake * normal);
+    return slip_mps * s / std::sqrt(1.0 - s * s);
+  }
+
+  class Force : public ForceModel {
+   public:
+    Wrench evaluate(const FlightCondition& f, const ControlInputs& u, std::span<const double>,
+                    std::span<double>) const override {
+      const double damping =
+          2.0 * DampedSpring::zeta * std::sqrt(DampedSpring::k / DampedSpring::m) * DampedSpring::m;
+      const Eigen::Vector3d force_n(
+          thrust - friction(u.brake_left, f.v_ned_mps.x()), 0.0,
+          DampedSpring::k * (f.height_agl_m - DampedSpring::h0) - damping * f.v_ned_mps.z());
+      Wrench w;
+      w.force_b_n = f.r_nb.transpose() * force_n;
+      return w;
+    }
+  };
+
+  Simulation simulation() const {
+    AircraftParams p = body(EarthModel::flat, asymmetric);
+    p.mass.mass_kg = DampedSpring::m;
+    p.integrator.method = IntegrationMethod::bdf;
+    p.integrator.rtol = 1e-5;  // the SportStar's tolerances
+    p.integrator.atol = 1e-4;
+    InitialCondition ic = at_height(spring.h_eq);
+    ic.velocity_mps = {creep_mps(), 0.0, 0.0};  // creeping against the brake
+    return Simulation(p, std::make_shared<Force>(), ic);
+  }
+
+  // v after the brake's release at t = 0 from the braked creep, at the end of frame
+  // `frames`: under a linear hold the brake falls from 1 to 0 over the first frame.
+  static double north_speed(int frames, ControlHold hold) {
+    constexpr int sub = 20000;
+    const double h = frame_s / sub;
+    double v = creep_mps();
+    for (int f = 0; f < frames; ++f) {
+      for (int i = 0; i < sub; ++i) {
+        const double t = (f * sub + i) * h;
+        const auto brake = [&](double tau) {
+          return hold == ControlHold::linear && tau < frame_s ? 1.0 - tau / frame_s : 0.0;
+        };
+        const auto dv = [&](double tau, double x) {
+          return (thrust - friction(brake(tau), x)) / DampedSpring::m;
+        };
+        const double k1 = dv(t, v);
+        const double k2 = dv(t + 0.5 * h, v + 0.5 * h * k1);
+        const double k3 = dv(t + 0.5 * h, v + 0.5 * h * k2);
+        const double k4 = dv(t + h, v + h * k3);
+        v += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      }
+    }
+    return v;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("BDF follows a brake's release: no Jacobian of the braked tyre outlives it") {
+  // Braked for 2 s, BDF's steps grow long and its Jacobian holds the brake's friction
+  // slope. A Newton iteration with that Jacobian damps the speed's correction many-fold
+  // and can pass its convergence test with the body still held:
+  // at 40 Hz the take-off's aircraft stayed on its brakes 50 ms too long and pitched at
+  // 11 deg/s instead of 6.7. Released, the speed must follow the exact solution.
+  const BrakedBody braked;
+  for (const ControlHold hold : {ControlHold::linear, ControlHold::step}) {
+    CAPTURE(static_cast<int>(hold));
+    Simulation sim = braked.simulation();
+    ControlInputs on;
+    on.brake_left = 1.0;
+    for (int i = 1; i <= 80; ++i) sim.advance_to(i * frame_s, on, hold);
+    REQUIRE(sim.rigid_body_state().v_b_mps.x() ==
+            doctest::Approx(BrakedBody::creep_mps()).epsilon(1e-3).scale(0));
+    const double t0 = 80 * frame_s;
+    for (int f = 1; f <= 8; ++f) {
+      sim.advance_to(t0 + f * frame_s, {}, hold);
+      const double v = sim.state().v_ned_mps.x();
+      CAPTURE(f);
+      CHECK(v == doctest::Approx(BrakedBody::north_speed(f, hold)).epsilon(0.01).scale(0));
+    }
+  }
+}
+
 TEST_CASE("BDF starts each restart with the Jacobian it last computed, while that is recent") {
   // The stiff spring-damper under BDF, restarted every 4 frames. Its exact solution is
   // followed to the same 1e-7, and the Jacobian is computed once, at the start: a

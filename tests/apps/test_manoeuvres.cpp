@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -26,9 +27,10 @@ namespace {
 const std::filesystem::path source = AW_SOURCE_DIR;
 constexpr double g = 9.80665;
 
-CsvTable fly(const std::filesystem::path& scenario, const std::filesystem::path& dir) {
+CsvTable fly(const std::filesystem::path& scenario, const std::filesystem::path& dir,
+             const std::string& extra = "") {
   const std::string cmd = std::string("\"") + AW_AEROWORKS + "\" run " + scenario.string() +
-                          " --fast --quiet --out " + dir.string();
+                          " --fast --quiet --out " + dir.string() + " " + extra;
   const int rc = std::system(cmd.c_str());
   REQUIRE(WIFEXITED(rc));
   REQUIRE(WEXITSTATUS(rc) == 0);
@@ -151,5 +153,49 @@ TEST_CASE("vibrations: runway rumble and turbulence reach heave and surge, not t
     const double tilt_hf_mps2 = g * high_frequency(tilt) * std::numbers::pi / 180.0;
     CHECK(tilt_hf_mps2 < 0.05 * 0.6 * high_frequency(window(rough, "fx_head_mps2", t0, t1)));
     CHECK(std::abs(mean_of(tilt) - mean_of(window(calm, "wo_tilt_pitch_deg", t0, t1))) < 1.0);
+  }
+}
+
+TEST_CASE("the take-offs at their 40 Hz fly as they do at tolerances a thousand times tighter") {
+  // The SportStar integrates at rtol 1e-5, atol 1e-4. Its take-offs at the scenarios' own
+  // frame rate must agree with the same runs at 1e-9, which converge: the brake release's
+  // pitch-up (where a Jacobian of the braked tyres once held the aircraft on its brakes
+  // 50 ms too long and doubled it), the lift-off, and heading and height before the
+  // turbulence (where Jacobians kept across the rough runway's lift-offs, stiff with the
+  // tyres that had left the ground, turned the heading 0.4 deg by 35 s).
+  const auto dir = out_dir("convergence");
+  const std::filesystem::path tight = dir / "sportstar-tight.yaml";
+  {
+    std::ifstream in(source / "data/aircraft/sportstar.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    replace_once(text, "rtol: 1.0e-5, atol: 1.0e-4", "rtol: 1.0e-9, atol: 1.0e-9");
+    std::filesystem::create_directories(dir);
+    std::ofstream(tight) << text;
+  }
+  for (const std::string name : {"takeoff.yaml", "vibrations.yaml"}) {
+    CAPTURE(name);
+    const auto scenario = source / "data/scenarios" / name;
+    const CsvTable shipped = fly(scenario, dir / ("shipped-" + name));
+    const CsvTable converged =
+        fly(scenario, dir / ("tight-" + name), "--aircraft " + tight.string());
+    const auto peak_q = [](const CsvTable& log) {
+      const auto q = window(log, "q_dps", 5.0, 6.0);
+      return std::max(max_of(q), -min_of(q));
+    };
+    CHECK(peak_q(shipped) == doctest::Approx(peak_q(converged)).epsilon(0.02).scale(0));
+    const auto lift_off_s = [](const CsvTable& log) {
+      const double h_ground = window(log, "h_agl_m", 4.0, 5.0).back();
+      const std::size_t t = log.index("t_s"), h = log.index("h_agl_m");
+      for (const auto& r : log.rows) {
+        if (r[t] > 15.0 && r[h] > h_ground + 0.3) return r[t];
+      }
+      return 1e9;
+    };
+    CHECK(std::abs(lift_off_s(shipped) - lift_off_s(converged)) < 0.06);
+    const auto at_34 = [](const CsvTable& log, const char* c) {
+      return window(log, c, 33.95, 34.05).front();
+    };
+    CHECK(std::abs(at_34(shipped, "heading_deg") - at_34(converged, "heading_deg")) < 0.25);
+    CHECK(std::abs(at_34(shipped, "alt_m") - at_34(converged, "alt_m")) < 0.2);
   }
 }
