@@ -59,6 +59,11 @@ void MotionSupervisor::begin_transition(MotionState next, const platform::Pose& 
   target_velocity_.setZero();
   blend_into_cue_ = false;
   power_ = brake_power;
+  // Out of the lower half towards the park pose, heave first; into the park pose, last.
+  heave_order_ = next == MotionState::parking ? HeaveOrder::last
+                 : from_.p_w_m.z() >= 0.5 * park_pose_.p_w_m.z() && park_pose_.p_w_m.z() > 0.0
+                     ? HeaveOrder::first
+                     : HeaveOrder::with_the_rest;
   elapsed_s_ = 0.0;
   duration_s_ = std::max(duration_s, 1e-9);
 }
@@ -190,7 +195,10 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
       const Vector6d target = as_vector(blend_into_cue_ ? cue : to_);
       const Vector6d offset = as_vector(from_) - as_vector(target_start_) +
                               (from_velocity_ - target_velocity_) * (u * duration_s_ * ease);
-      last_ = as_pose(target + (1.0 - smooth_step(u)) * offset);
+      Vector6d fade = Vector6d::Constant(1.0 - smooth_step(u));
+      if (heave_order_ == HeaveOrder::first) fade[2] = 1.0 - smooth_step(2.0 * u);
+      if (heave_order_ == HeaveOrder::last) fade[2] = 1.0 - smooth_step(2.0 * u - 1.0);
+      last_ = as_pose(target + fade.cwiseProduct(offset));
       if (elapsed_s_ >= duration_s_) {
         if (state_ == MotionState::engaging) state_ = MotionState::running;
         if (state_ == MotionState::parking) state_ = MotionState::parked;

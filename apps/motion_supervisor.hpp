@@ -26,6 +26,15 @@
 // around at the edge of the workspace. Where the platform is restarted (restart_from) it
 // is taken at rest, as the limiter takes it.
 //
+// Heave goes first out of the park pose and last into it. The park pose is low, where the
+// platform can hardly tilt or translate; a straight path between it and a tilted pose
+// leaves the workspace, and the limits then hold the platform at the edge until the path
+// comes back in, and it catches up at full actuator speed. So a move that begins in the
+// lower half between neutral and the park pose (the rise from park, a restart there)
+// fades heave's offset with s(min(2u, 1)), done at half time, and a park with
+// s(max(2u - 1, 0)), begun at half time; the other five axes, and every other move, with
+// s(u).
+//
 // A pause holds the platform (thesis 8.5.5) where a brake from its velocity brings it to
 // rest over pause_s: P(t) = A + v0 T (1 - (1 - u)^3) / 3, which decelerates at 2 v0 / T at
 // first and stops v0 T / 3 past A, and then holds that pose fixed. The washout is frozen
@@ -111,6 +120,9 @@ class MotionSupervisor {
   platform::Pose target_start_;
   Rate target_velocity_ = Rate::Zero();
   int power_ = brake_power;  // k of the transition under way
+  // Heave's place in the transition under way (see the header comment).
+  enum class HeaveOrder { with_the_rest, first, last };
+  HeaveOrder heave_order_ = HeaveOrder::with_the_rest;
   // The cue of the last frame, and its velocity over that frame.
   platform::Pose cue_;
   Rate cue_velocity_ = Rate::Zero();

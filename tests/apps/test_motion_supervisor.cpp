@@ -50,35 +50,70 @@ TEST_CASE("engage rises from park to the cue without a jump, then follows the cu
   const Path rise = walk(m, cue, dt, 200, lowered());
   CHECK(m.state() == MotionState::running);
   CHECK(distance(rise.last, cue) < 1e-12);
-  // A smooth-step over 3 s from 5 cm: peak speed 1.875 * 0.05 / 3 m/s -> per frame at 40 Hz.
-  CHECK(rise.max_step < 1.875 * (0.05 + 0.02) / 3.0 * dt * 1.01);
-  CHECK(rise.max_step > 1.875 * (0.05 + 0.02) / 3.0 * dt * 0.99);
+  // Heave first out of the park: its 5 cm over the first 1.5 s, the pitch's 0.02 rad over
+  // the 3 s, each at the smooth-step's peak speed of 1.875 times the mean.
+  CHECK(rise.max_step < 1.875 * (0.05 / 1.5 + 0.02 / 3.0) * dt * 1.01);
+  double z_at_half = 0.0, pitch_at_half = 0.0;
+  MotionSupervisor again(lowered(), {3.0, 3.0, 2.0});
+  again.engage();
+  for (int i = 0; i < 60; ++i) {
+    const Pose p = again.step(cue, dt);
+    z_at_half = p.p_w_m.z();
+    pitch_at_half = p.pitch_rad;
+  }
+  CHECK(std::abs(z_at_half) < 1e-12);                                    // risen at half time
+  CHECK(pitch_at_half == doctest::Approx(0.01).epsilon(1e-9).scale(0));  // half-way tilted
+}
+
+TEST_CASE("heave goes first out of the park pose and last into it") {
+  // A park from a pose tilted at the workspace's edge: the tilt fades over the 3 s, the
+  // heave waits for half of it, so the platform is not lowered while it is still tilted.
+  const double dt = 0.025;
+  MotionSupervisor m(lowered(), {0.5, 3.0, 2.0});
+  m.engage();
+  Pose cue;
+  cue.roll_rad = 0.1;
+  for (int i = 0; i < 40; ++i) m.step(cue, dt);
+  REQUIRE(m.state() == MotionState::running);
+  m.park();
+  Pose p;
+  for (int i = 0; i < 60; ++i) {
+    p = m.step(cue, dt);
+    CHECK(std::abs(p.p_w_m.z()) < 1e-12);  // still at the cue's heave
+  }
+  CHECK(p.roll_rad == doctest::Approx(0.05).epsilon(1e-9).scale(0));
+  for (int i = 0; i < 61; ++i) p = m.step(cue, dt);  // 120 dt round to under 3 s
+  CHECK(m.parked());
+  CHECK(distance(p, lowered()) < 1e-12);
 }
 
 TEST_CASE("a move from rest to rest starts and ends without a step of acceleration") {
-  // The rise from park: 5 cm over 3 s, at 32 Hz (a frame time that adds up to 3 s
-  // exactly). A cubic smooth-step would start and end at its peak acceleration,
-  // 6 * 0.05 / 9 = 33 mm/s^2; the quintic's is 60 u (1 - u) (1 - 2u) * 0.05 / 9, which
-  // grows from zero: a frame (u = 1/96) from either end it is 0.625 * 0.05 / 9, 11 % of
-  // its peak (the second difference over two frames reads it 3.6 % low).
-  MotionSupervisor m(lowered(), {3.0, 3.0, 2.0});
+  // A wash-out from a cue at rest 4 cm aft to neutral over 2 s, at 32 Hz (a frame time
+  // that adds up to 2 s exactly). A cubic smooth-step would start and end at its peak
+  // acceleration, 6 * 0.04 / 4 = 60 mm/s^2; the quintic's is 60 u (1 - u) (1 - 2u) * 0.04
+  // / 4, which grows from zero: a frame (u = 1/64) from either end it is 0.9375 * 0.04 / 4,
+  // 16 % of its peak (the second difference over two frames reads it 5 % low).
   const double dt = 1.0 / 32.0;
-  const Pose cue;
+  MotionSupervisor m(lowered(), {0.5, 3.0, 2.0});
   m.engage();
-  std::vector<double> z{lowered().p_w_m.z()};
-  while (m.state() != MotionState::running) z.push_back(m.step(cue, dt).p_w_m.z());
-  for (int i = 0; i < 3; ++i) z.push_back(m.step(cue, dt).p_w_m.z());
-  REQUIRE(z.size() == 100);  // where it began, 96 frames of the rise, three on the cue
-  const auto accel = [&](std::size_t k) { return (z[k + 1] - 2.0 * z[k] + z[k - 1]) / (dt * dt); };
-  const double peak = 10.0 / std::sqrt(3.0) * 0.05 / 9.0;  // at u = (3 -+ sqrt 3) / 6
+  Pose cue;
+  cue.p_w_m.x() = 0.04;
+  for (int i = 0; i < 40; ++i) m.step(cue, dt);
+  REQUIRE(m.state() == MotionState::running);
+  std::vector<double> x{m.step(cue, dt).p_w_m.x()};
+  m.input_lost();
+  for (int i = 0; i < 64 + 3; ++i) x.push_back(m.step(cue, dt).p_w_m.x());
+  REQUIRE(x.size() == 68);  // where it began, 64 frames of the wash-out, three at neutral
+  const auto accel = [&](std::size_t k) { return (x[k + 1] - 2.0 * x[k] + x[k - 1]) / (dt * dt); };
+  const double peak = 10.0 / std::sqrt(3.0) * 0.04 / 4.0;  // at u = (3 -+ sqrt 3) / 6
   double largest = 0.0;
-  for (std::size_t k = 1; k + 1 < z.size(); ++k) largest = std::max(largest, std::abs(accel(k)));
+  for (std::size_t k = 1; k + 1 < x.size(); ++k) largest = std::max(largest, std::abs(accel(k)));
   CHECK(largest == doctest::Approx(peak).epsilon(0.01).scale(0));
-  const double one_frame_in = 60.0 / 96.0 * 0.05 / 9.0;
-  CHECK(std::abs(accel(1)) == doctest::Approx(one_frame_in).epsilon(0.05).scale(0));
-  CHECK(std::abs(accel(95)) == doctest::Approx(one_frame_in).epsilon(0.05).scale(0));
-  CHECK(std::abs(accel(96)) < 0.02 * peak);  // arriving on the cue
-  CHECK(accel(98) == 0.0);                   // on the cue, at rest
+  const double one_frame_in = 60.0 / 64.0 * 0.04 / 4.0;
+  CHECK(std::abs(accel(1)) == doctest::Approx(one_frame_in).epsilon(0.06).scale(0));
+  CHECK(std::abs(accel(63)) == doctest::Approx(one_frame_in).epsilon(0.06).scale(0));
+  CHECK(std::abs(accel(64)) < 0.03 * peak);  // arriving at neutral
+  CHECK(accel(66) == 0.0);                   // at neutral, at rest
 }
 
 TEST_CASE("pause holds the pose and resume continues from it") {
@@ -140,13 +175,13 @@ TEST_CASE("a pause while engaging brakes the rise to a hold, and the resume fini
   cue.pitch_rad = 0.04;
   m.engage();
   Pose p, before;
-  for (int i = 0; i < 10; ++i) {  // a quarter of the 1 s rise
+  for (int i = 0; i < 5; ++i) {  // an eighth of the 1 s rise
     before = p;
     p = m.step(cue, dt);
   }
   double v = (p.p_w_m.z() - before.p_w_m.z()) / dt;
   const double v0 = std::abs(v);
-  REQUIRE(v0 > 0.03);  // rising at about 5 cm/s
+  REQUIRE(v0 > 0.03);  // rising at about 10 cm/s (heave first: over half the rise)
   m.pause();           // the simulator freezes the washout: the cue no longer moves
   double max_dv = 0.0;
   for (int i = 0; i < 40; ++i) {
@@ -168,7 +203,7 @@ TEST_CASE("a pause while engaging brakes the rise to a hold, and the resume fini
   const Path rest = walk(m, cue, dt, 40, p);
   CHECK(m.state() == MotionState::running);
   CHECK(distance(rest.last, cue) < 1e-12);
-  CHECK(rest.max_step < 1.875 * (0.05 + 0.04) / 1.0 * dt);
+  CHECK(rest.max_step < 1.875 * (2.0 * 0.05 + 0.04) / 1.0 * dt);  // heave over half of it
 }
 
 TEST_CASE("restart_from: each state goes on from where the platform really is, without a jump") {
