@@ -89,10 +89,11 @@ std::optional<std::string> check(const ExpectCheck& c, double t_s, double v) {
   return std::nullopt;
 }
 
-ComState com_of(const comms::SerialPort* port) {
+// stalled: the link's output full, as said on stderr (see the run loop).
+ComState com_of(const comms::SerialPort* port, bool stalled) {
   if (port == nullptr) return ComState::off;
   switch (port->state()) {
-    case comms::LinkState::connected: return ComState::connected;
+    case comms::LinkState::connected: return stalled ? ComState::stalled : ComState::connected;
     case comms::LinkState::disconnected: return ComState::disconnected;
     case comms::LinkState::reconnecting: return ComState::reconnecting;
   }
@@ -117,6 +118,7 @@ StatusView status_of(const FrameOutput& f, ComState com) {
   v.out_of_range = f.command.out_of_range;
   v.paused = f.paused;
   v.parking = f.motion == MotionState::parking;
+  v.parked = f.motion == MotionState::parked;
   v.fault = f.fault;
   return v;
 }
@@ -273,6 +275,11 @@ int run(const RunOptions& o) {
     }
     comms::SerialConfig config;
     config.device = o.serial;
+    // A link that cannot take a frame waits for room at most a quarter of a frame (none
+    // from 400 Hz on, where that is under a millisecond), so the loop keeps its deadlines.
+    config.write_wait =
+        std::min(config.write_wait, std::chrono::duration_cast<std::chrono::milliseconds>(
+                                        std::chrono::duration<double>(dt / 4.0)));
     port = std::make_unique<comms::SerialPort>(config);
     maestro = std::make_unique<comms::MaestroLink>(*port, maestro_config(sim.setup().geometry));
   }
@@ -376,6 +383,8 @@ int run(const RunOptions& o) {
   std::array<double, 6> lo{}, hi{};
   std::uint64_t frames = 0, serial_sent = 0, serial_dropped = 0;
   std::uint16_t maestro_errors_said = 0;
+  bool stall_said = false;    // the link's full output, said on stderr and shown by COM
+  double last_stall_s = 0.0;  // the last frame that found it full
   // The last command the servos were sent, and how many times the port had connected.
   struct SentCommand {
     platform::Pose pose;
@@ -515,11 +524,15 @@ int run(const RunOptions& o) {
     if (maestro) {
       // The link is serviced (and reconnects) before the frame: back after a loss, the
       // servos hold the last targets that reached them, and this frame's command goes on
-      // from there.
+      // from there. Connected for the first time after the first frame, they have heard
+      // nothing of this run: they are where the last one parked them, and the platform
+      // rises from the park pose into the cue.
       maestro->service();
       const std::uint64_t connects = port->counters().connects;
       if (connects > connects_seen && connects_seen > 0 && sent) {
         sim.actuators_rest_at(sent->pose, sent->positions);
+      } else if (connects > connects_seen && !sent && frames > 0) {
+        sim.actuators_rest_in_park();
       }
       connects_seen = connects;
     }
@@ -535,6 +548,22 @@ int run(const RunOptions& o) {
                 : fmt::format("serial {}: {}; retrying", o.serial,
                               port->last_error().empty() ? "not connected" : port->last_error());
         record(serial_events, f.t_s, text);
+      }
+      // A link whose output stays full (the device takes nothing): said when it begins and
+      // when it has drained again for a second, so a link on the edge is not said at every
+      // frame; COM shows it meanwhile.
+      if (port->stalled()) last_stall_s = f.t_s;
+      if (port->stalled() && !stall_said) {
+        stall_said = true;
+        record(serial_events, f.t_s,
+               fmt::format("serial {}: the device takes no data; dropping frames until it does",
+                           o.serial));
+      } else if (stall_said &&
+                 (port->state() != comms::LinkState::connected || f.t_s - last_stall_s >= 1.0)) {
+        stall_said = false;
+        if (port->state() == comms::LinkState::connected) {
+          record(serial_events, f.t_s, fmt::format("serial {}: takes data again", o.serial));
+        }
       }
       // An error bit the Maestro reports (Get Errors) for the first time: said once.
       if (const std::uint16_t fresh = maestro->errors_seen().bits & ~maestro_errors_said) {
@@ -567,7 +596,7 @@ int run(const RunOptions& o) {
       timing.jitter_s = jitter.take(pacer.wakeup_jitter_s());
       timing.frames = frames + 1;
       timing.overruns = pacer.overruns();
-      publisher->publish(f, com_of(port.get()) == ComState::connected, timing);
+      publisher->publish(f, com_of(port.get(), stall_said) == ComState::connected, timing);
       publish_s.push_back(monotonic_s() - publish_started);
     }
     run_log_row(f, row);
@@ -598,9 +627,10 @@ int run(const RunOptions& o) {
     ++frames;
     if (!o.quiet && f.t_s >= next_status) {
       next_status = f.t_s + (o.fast ? 1.0 : 0.25);
-      std::string line = o.fast ? format_progress(std::min(f.t_s, sc.duration_s), sc.duration_s) +
-                                      (parking ? "  parking" : "")
-                                : format_status(status_of(f, com_of(port.get())), terminal);
+      std::string line =
+          o.fast ? format_progress(std::min(f.t_s, sc.duration_s), sc.duration_s) +
+                       (parking ? "  parking" : "")
+                 : format_status(status_of(f, com_of(port.get(), stall_said)), terminal);
       if (health != LinkHealth::live) {
         line += fmt::format("  INPUT {}: {}", health == LinkHealth::holding ? "HOLD" : "LOST",
                             to_string(source));
@@ -698,6 +728,8 @@ int run(const RunOptions& o) {
                    {"frames_sent", serial_sent},
                    {"frames_dropped", serial_dropped},
                    {"disconnects", port->counters().disconnects},
+                   // Times the output stayed full through a whole wait for room.
+                   {"stalls", port->counters().stalls},
                    // Whether the servos heard the last frame (the park) at all.
                    {"connected_at_end", port->state() == comms::LinkState::connected},
                    // Get Errors: how many replies had a bit set, and every bit seen.
@@ -797,7 +829,11 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", o->out_dir,
                   "Folder for log.csv, summary.json and plots (default out/SCENARIO)");
-  cmd->add_option("--serial", o->serial, "Serial device of the Pololu Maestro (e.g. /dev/ttyACM0)");
+  cmd->add_option("--serial", o->serial, "Serial device of the Pololu Maestro (e.g. /dev/ttyACM0)")
+      ->check([](const std::string& device) {
+        return device.empty() ? std::string("an empty device name (an unset variable?)")
+                              : std::string();
+      });
   cmd->add_flag("--dds", o->dds,
                 "Publish AircraftState (not with --source dds-motion), MotionCue, PlatformState "
                 "and SimStatus on DDS and take the controls from a DDS ControlInput writer when "

@@ -140,6 +140,7 @@ Simulator::Simulator(RunSetup setup)
   limiter_.rate_limited_frames = limiter_.rejected_frames = limiter_.abrupt_stops = 0;
   limiter_.out_of_range_until_s = -1.0;
   out_.command = c;
+  park_command_ = c;
   supervisor_.commanded(pf::head_pose_from(setup_.geometry, c.pose), 0.0);
 }
 
@@ -240,6 +241,10 @@ void Simulator::actuators_rest_at(const pf::Pose& pose, const pf::PerLeg& positi
   limiter_.positions = positions;
   limiter_.targets = positions;
   limiter_.velocities = {};
+}
+
+void Simulator::actuators_rest_in_park() {
+  actuators_rest_at(park_command_.pose, park_command_.positions);
 }
 
 void Simulator::apply(const Event& e) {

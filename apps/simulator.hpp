@@ -98,6 +98,11 @@ class Simulator {
   // starts its park or washout over), so the platform returns smoothly instead of in one
   // frame.
   void actuators_rest_at(const platform::Pose& pose, const platform::PerLeg& positions);
+  // The actuators are taken to rest in the park pose, where the run began: for servos
+  // that hear their first command only now (a link first connected mid-run), the place
+  // they were last left. The supervisor blends from the park into the cue over the engage
+  // time, as a rise from park does.
+  void actuators_rest_in_park();
 
   bool parked() const { return supervisor_.parked(); }
   double dt_s() const { return dt_; }
@@ -120,6 +125,7 @@ class Simulator {
   cueing::ScoringState scoring_;
   MotionSupervisor supervisor_;
   platform::MotionLimiterState limiter_;
+  platform::LimitedCommand park_command_;  // the limiter's command at rest in the park pose
   FrameOutput out_;
   std::int64_t frames_ = 0;  // frames computed: out_.t_s is where the next one starts
   bool paused_ = false;

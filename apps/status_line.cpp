@@ -23,12 +23,14 @@ std::string format_status(const StatusView& v, bool colour) {
   bool com_on = true;
   switch (v.com) {
     case ComState::connected: break;
+    case ComState::stalled: com_ansi = "30;43"; break;
     case ComState::disconnected: com_ansi = "97;41"; break;
     case ComState::reconnecting: com_ansi = "30;43"; break;
     case ComState::off: com_on = false; break;
   }
   std::string com = colour ? badge(com_text, com_ansi, com_on, true)
                            : fmt::format("[COM {}]", v.com == ComState::connected      ? "ok  "
+                                                     : v.com == ComState::stalled      ? "full"
                                                      : v.com == ComState::disconnected ? "down"
                                                      : v.com == ComState::reconnecting ? "wait"
                                                                                        : "off ");
@@ -38,8 +40,9 @@ std::string format_status(const StatusView& v, bool colour) {
       v.t_s, v.alt_m, v.airspeed_mps, v.roll_deg, v.pitch_deg, v.heading_deg, v.plat_x_m,
       v.plat_y_m, v.plat_z_m, v.plat_roll_deg, v.plat_pitch_deg, v.plat_yaw_deg, com,
       badge("OUT OF RANGE", "97;41", v.out_of_range, colour),
-      v.parking ? badge("PARKING", "30;43", true, colour)
-                : badge("PAUSE", "30;43", v.paused, colour));
+      v.parking  ? badge("PARKING", "30;43", true, colour)
+      : v.parked ? badge("PARKED", "30;43", true, colour)
+                 : badge("PAUSE", "30;43", v.paused, colour));
   if (!v.fault.empty()) line += fmt::format("  FAULT: {}", v.fault);
   return line;
 }

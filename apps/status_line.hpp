@@ -7,7 +7,9 @@
 
 namespace aw::apps {
 
-enum class ComState { connected, disconnected, reconnecting, off };
+// The link to the Maestro: stalled is connected with its output full (the device takes
+// nothing: frames are dropped).
+enum class ComState { connected, stalled, disconnected, reconnecting, off };
 
 struct StatusView {
   double t_s = 0.0;
@@ -22,6 +24,7 @@ struct StatusView {
   bool out_of_range = false;
   bool paused = false;
   bool parking = false;  // the platform on its way to the park pose: shown instead of PAUSE
+  bool parked = false;   // the platform at rest in its park pose: shown instead of PAUSE
   std::string fault;     // empty when none
 };
 

@@ -181,6 +181,7 @@ void SerialPort::close() {
   if (has_pending_tail()) ++counters_.frames_dropped;
   pending_.clear();
   pending_offset_ = 0;
+  stalled_ = false;
   state_ = LinkState::disconnected;
 }
 
@@ -200,6 +201,7 @@ bool SerialPort::try_open(SteadyClock::time_point now) {
     return false;
   }
   fd_ = std::move(fd);
+  stalled_ = false;
   state_ = LinkState::connected;
   reconnect_attempt_ = 0;
   ++counters_.connects;
@@ -213,6 +215,7 @@ void SerialPort::lose(const std::string& why, SteadyClock::time_point now) {
   if (has_pending_tail()) ++counters_.frames_dropped;
   pending_.clear();
   pending_offset_ = 0;
+  stalled_ = false;
   if (state_ == LinkState::connected) ++counters_.disconnects;
   state_ = LinkState::reconnecting;
   reconnect_attempt_ = 0;
@@ -245,8 +248,14 @@ bool SerialPort::flush_pending(SteadyClock::time_point deadline) {
   }
   pending_.clear();
   pending_offset_ = 0;
+  stalled_ = false;  // the output took everything: it drains
   ++counters_.frames_sent;
   return true;
+}
+
+void SerialPort::mark_stalled() {
+  if (!stalled_) ++counters_.stalls;
+  stalled_ = true;
 }
 
 WriteResult SerialPort::write_frame(std::span<const std::uint8_t> frame) {
@@ -254,8 +263,12 @@ WriteResult SerialPort::write_frame(std::span<const std::uint8_t> frame) {
     ++counters_.frames_dropped;
     return WriteResult::dropped;
   }
-  const auto deadline = SteadyClock::now() + config_.write_wait;
+  // One wait for both the older frame's tail and this one; none while the output stays
+  // full from an earlier frame.
+  const auto deadline =
+      SteadyClock::now() + (stalled_ ? std::chrono::milliseconds(0) : config_.write_wait);
   if (has_pending_tail() && !flush_pending(deadline)) {
+    if (state_ == LinkState::connected) mark_stalled();
     ++counters_.frames_dropped;  // the older frame keeps its place; this one cannot follow
     return WriteResult::dropped;
   }
@@ -263,6 +276,7 @@ WriteResult SerialPort::write_frame(std::span<const std::uint8_t> frame) {
   pending_offset_ = 0;
   if (flush_pending(deadline)) return WriteResult::sent;
   if (!has_pending_tail()) return WriteResult::dropped;  // lost the device, counted by lose()
+  mark_stalled();
   if (pending_offset_ == 0) {
     // Not one byte fitted: drop this frame whole rather than send it late.
     pending_.clear();

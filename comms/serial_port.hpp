@@ -13,6 +13,11 @@
 // frame cut by another, and no byte is written twice. Every frame given to write_frame
 // ends up counted exactly once, as sent or as dropped.
 //
+// A device that is there but takes nothing (a peer that stopped reading, a full USB
+// buffer): the first frame that finds no room within write_wait marks the port stalled,
+// and until a frame's last byte goes out again no write waits at all. A stalled link so
+// costs its caller one write_wait, and then drops frames at once instead of a wait each.
+//
 // A vanished device (EIO, POLLHUP/POLLERR, a failed write) closes the port and counts a
 // disconnect; service() reopens the same path with exponential back-off.
 #pragma once
@@ -78,6 +83,7 @@ struct LinkCounters {
   std::uint64_t disconnects = 0;     // connected -> lost
   std::uint64_t connects = 0;        // successful opens, first one included
   std::uint64_t bytes_received = 0;
+  std::uint64_t stalls = 0;  // times the output stayed full through a whole write_wait
 };
 
 enum class WriteResult { sent, pending, dropped };
@@ -113,6 +119,10 @@ class SerialPort {
   LinkState state() const { return state_; }
   const LinkCounters& counters() const { return counters_; }
   bool has_pending_tail() const { return pending_offset_ < pending_.size(); }
+  // The output stayed full through a whole write_wait and has not drained since: until it
+  // does, writes wait for no room, so a device that takes nothing costs the caller one
+  // write_wait, not one a frame.
+  bool stalled() const { return stalled_; }
   // Why the last open or transfer failed ("open /dev/ttyACM0: No such file or directory").
   const std::string& last_error() const { return last_error_; }
   const SerialConfig& config() const { return config_; }
@@ -121,6 +131,7 @@ class SerialPort {
   bool try_open(SteadyClock::time_point now);
   void lose(const std::string& why, SteadyClock::time_point now);
   bool flush_pending(SteadyClock::time_point deadline);
+  void mark_stalled();
   bool hung_up();
 
   SerialConfig config_;
@@ -130,6 +141,7 @@ class SerialPort {
   std::string last_error_;
   std::vector<std::uint8_t> pending_;  // the frame being written
   std::size_t pending_offset_ = 0;     // bytes of pending_ already written
+  bool stalled_ = false;
   unsigned reconnect_attempt_ = 0;
   SteadyClock::time_point next_attempt_{};
 };

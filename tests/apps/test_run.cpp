@@ -644,6 +644,52 @@ TEST_CASE("a serial link that comes back goes on from the pose the servos held, 
   CHECK(largest_step(join, 0, join.size()) <= moving);
 }
 
+TEST_CASE("a Maestro first connected mid-run rises from the park pose, smoothly") {
+  // The link appears only at 5.6 s, as the roll gets under way: the servos have heard
+  // nothing of this run and stand where the last one parked them. The first targets they
+  // are sent are the park pose's, and the platform rises from there into the cue.
+  aw::test::DeviceLink device;
+  device.point_at("/nonexistent/aeroworks-not-yet");
+  const auto dir = out_dir("serial-late");
+  const pid_t pid = spawn_run(source / "data/scenarios/roll.yaml", dir,
+                              {"--duration", "10", "--quiet", "--serial", device.path()});
+  std::this_thread::sleep_for(std::chrono::milliseconds(5600));
+  aw::test::PtyPeer peer;
+  device.point_at(peer.slave_path());
+  std::vector<std::uint8_t> bytes;
+  int status = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < end && waitpid(pid, &status, WNOHANG) == 0) {
+    const auto chunk = peer.read_all(std::chrono::milliseconds(20));
+    bytes.insert(bytes.end(), chunk.begin(), chunk.end());
+  }
+  const auto chunk = peer.read_all(std::chrono::milliseconds(200));
+  bytes.insert(bytes.end(), chunk.begin(), chunk.end());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  std::vector<std::vector<int>> f;
+  for (const auto& c : aw::test::decode_maestro(bytes).commands) {
+    if (c.name == "set_multiple_targets") f.push_back(c.values);
+  }
+  REQUIRE(f.size() > 200);
+  // The run ends parked: its last frame is the park pose. The first is one frame of a
+  // rise from rest there (under a quarter-microsecond of the 3 s rise's first frame).
+  for (std::size_t i = 0; i < 6; ++i) CHECK(std::abs(f.front()[i] - f.back()[i]) <= 4);
+  // The rise, heave first, into the rolling cue: within the platform's workspace and its
+  // servos' speed and acceleration all the way, none of its frames limited.
+  const auto events = summary(dir)["serial"]["events"];
+  double connected_s = -1.0;
+  for (const auto& e : events) {
+    if (e["event"].get<std::string>().find(": connected") != std::string::npos)
+      connected_s = e["t_s"].get<double>();
+  }
+  REQUIRE(connected_s > 5.0);
+  const CsvTable log = read_csv(dir / "log.csv");
+  CHECK(max_of(window(log, "pose_limited", connected_s, connected_s + 3.0)) == 0.0);
+  CHECK(max_of(window(log, "rate_limited", connected_s, connected_s + 3.0)) == 0.0);
+  CHECK(std::abs(f[60][1] - f.front()[1]) > 100);  // and it did rise
+}
+
 TEST_CASE("error bits the Maestro reports are said once each and listed in the summary") {
   PtyPeer peer(0x0010 | 0x0002);  // serial_protocol and serial_overrun, at every Get Errors
   const auto dir = out_dir("serial-errors");
@@ -681,6 +727,21 @@ TEST_CASE("a stalled serial link: every frame counted as sent arrives whole") {
   CHECK(serial["frames_sent"].get<long>() == frames);
   CHECK(serial["frames_sent"].get<long>() + serial["frames_dropped"].get<long>() ==
         summary(dir)["frames"].get<long>());
+  // The stall is said, and costs the loop one wait for room, not one a frame: at 1000 Hz
+  // the 5 ms wait is cut to none (a quarter of a frame), and real time is kept.
+  CHECK(serial["stalls"].get<long>() >= 1);
+  const auto& events = serial["events"];
+  CHECK(std::any_of(events.begin(), events.end(), [](const auto& e) {
+    return e["event"].template get<std::string>().find("takes no data") != std::string::npos;
+  }));
+  CHECK(summary(dir)["timing"]["overruns"].get<long>() < 100);
+}
+
+TEST_CASE("an empty --serial device is refused, not taken for no link") {
+  const auto dir = out_dir("serial-empty");
+  CHECK(run_aeroworks((source / "data/scenarios/cruise.yaml").string() +
+                      " --duration 1 --serial '' --out " + dir.string() + " 2>/dev/null") != 0);
+  CHECK_FALSE(std::filesystem::exists(dir / "log.csv"));
 }
 
 TEST_CASE("--serial with --fast is refused before the first frame") {

@@ -26,6 +26,15 @@ TEST_CASE("indicators show the state they stand for") {
   v.parking = true;
   CHECK(format_status(v, false).find("[PARKING]") != std::string::npos);
   CHECK(format_status(v, false).find("PAUSE") == std::string::npos);
+  // Parked at the end of a run: the aircraft is frozen, but nothing was paused.
+  v.parking = false;
+  v.parked = true;
+  CHECK(format_status(v, false).find("[PARKED]") != std::string::npos);
+  CHECK(format_status(v, false).find("PAUSE") == std::string::npos);
+  // A link whose output stays full: connected, but taking nothing; yellow.
+  v.com = ComState::stalled;
+  CHECK(format_status(v, false).find("[COM full]") != std::string::npos);
+  CHECK(format_status(v, true).find("\x1b[30;43m COM ") != std::string::npos);
 }
 
 TEST_CASE("progress bar fills in proportion and clamps") {

@@ -234,6 +234,43 @@ TEST_CASE("a peer that stops reading: frames are dropped and counted, none cut o
   CHECK(previous == submitted);
 }
 
+TEST_CASE("a peer that takes nothing costs one wait for room, not one a frame") {
+  // With a wait of 300 ms a frame, 20 frames to a peer that reads nothing would take 6 s
+  // if each waited; once the output has stayed full through one wait, none waits.
+  PtyPeer peer;
+  SerialConfig config = config_for(peer.slave_path());
+  config.write_wait = 300ms;
+  SerialPort port(config);
+  REQUIRE(port.state() == LinkState::connected);
+  const auto frame =
+      aw::comms::maestro::set_target(0, aw::comms::maestro::Target::quarter_us(6000));
+  int submitted = 0;
+  while (!port.stalled() && submitted < 100000) {
+    port.write_frame(frame.view());
+    ++submitted;
+  }
+  REQUIRE(port.stalled());
+  CHECK(port.counters().stalls == 1);
+  CHECK(port.state() == LinkState::connected);
+  const auto dropped = port.counters().frames_dropped;
+  const auto start = aw::comms::SteadyClock::now();
+  for (int i = 0; i < 20; ++i) CHECK(port.write_frame(frame.view()) == WriteResult::dropped);
+  CHECK(aw::comms::SteadyClock::now() - start < 3s);  // 6 s if each had waited
+  CHECK(port.counters().frames_dropped == dropped + 20);
+  CHECK(port.counters().stalls == 1);
+  // The peer reads again: the first frame that goes out whole ends the stall.
+  const auto give_up = aw::comms::SteadyClock::now() + 5s;
+  WriteResult result = WriteResult::dropped;
+  while (result != WriteResult::sent && aw::comms::SteadyClock::now() < give_up) {
+    peer.read_all(5ms);
+    port.service();
+    result = port.write_frame(frame.view());
+  }
+  CHECK(result == WriteResult::sent);
+  CHECK_FALSE(port.stalled());
+  CHECK(port.counters().stalls == 1);
+}
+
 TEST_CASE("reconnect back-off doubles from the first delay up to the ceiling") {
   using aw::comms::reconnect_delay;
   CHECK(reconnect_delay(0, 100ms, 2000ms) == 100ms);
