@@ -83,18 +83,22 @@ int run_monitor(const MonitorOptions& o) {
     config.cyclone_config = "file://" + std::filesystem::absolute(o.dds_config).string();
   if (!o.secure_dir.empty()) config.security = dds::security_files_in(o.secure_dir, o.identity);
   const dds::Participant participant(config);
-  const dds::Reader<AeroWorks_AircraftState> aircraft(participant);
-  const dds::Reader<AeroWorks_MotionCue> cue(participant);
-  const dds::Reader<AeroWorks_PlatformState> platform(participant);
-  const dds::Reader<AeroWorks_SimStatus> status(participant);
+  // Each reader keeps what arrives between two takes: the loop wakes on the aircraft's
+  // stream (or every 50 ms without one), and the other topics of a frame may land after
+  // its take, beside the next frame's. 256 holds 50 ms at 1000 Hz with room to spare.
+  constexpr std::int32_t depth = 256;
+  const dds::Reader<AeroWorks_AircraftState> aircraft(participant, depth);
+  const dds::Reader<AeroWorks_MotionCue> cue(participant, depth);
+  const dds::Reader<AeroWorks_PlatformState> platform(participant, depth);
+  const dds::Reader<AeroWorks_SimStatus> status(participant, depth);
   // Inputs are only recorded; the monitor never acts on them.
   std::optional<dds::Reader<AeroWorks_ControlInput>> control;
   std::optional<dds::Reader<AeroWorks_MotionInput>> motion;
   std::unique_ptr<Recorder> recorder;
   if (!o.record_csv.empty()) {
     recorder = std::make_unique<Recorder>(o.record_csv);
-    control.emplace(participant);
-    motion.emplace(participant);
+    control.emplace(participant, depth);
+    motion.emplace(participant, depth);
   }
   fmt::print(stderr, "aeroworks monitor: domain {}, partition '{}', {}\n", o.domain, o.partition,
              config.cyclone_config);

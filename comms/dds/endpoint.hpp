@@ -67,8 +67,12 @@ struct Liveliness {
 template <Topic T>
 class Reader {
  public:
-  explicit Reader(const Participant& p) : topic_(make_topic<T>(p)) {
+  // history_depth: samples kept until taken (keep last). The topic's own QoS keeps the
+  // last one, what a reader of the latest state wants; a reader that must see every
+  // sample between its takes (a recorder) asks for more.
+  explicit Reader(const Participant& p, std::int32_t history_depth = 1) : topic_(make_topic<T>(p)) {
     const Qos qos = stream_qos(TopicTraits<T>::kind);
+    if (history_depth > 1) dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, history_depth);
     reader_ = Entity(check(dds_create_reader(p.subscriber(), topic_.get(), qos.get(), nullptr),
                            "dds_create_reader"));
     waitset_ = Entity(check(dds_create_waitset(p.get()), "dds_create_waitset"));

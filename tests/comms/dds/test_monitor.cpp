@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -67,6 +68,7 @@ TEST_CASE("aeroworks monitor prints live lines and records every topic of anothe
   std::getline(in, header);
   CHECK(header == "receive_time_s,source_unix_time_s,topic,field,value");
   std::map<std::string, int> rows_per_topic;
+  std::map<std::string, std::set<std::string>> samples_per_topic;  // by source time
   int altitudes = 0;
   for (std::string row; std::getline(in, row);) {
     std::istringstream cells(row);
@@ -77,6 +79,7 @@ TEST_CASE("aeroworks monitor prints live lines and records every topic of anothe
     std::getline(cells, field, ',');
     std::getline(cells, value, ',');
     ++rows_per_topic[topic];
+    samples_per_topic[topic].insert(source);
     if (topic == "AircraftState" && field == "altitude_m") {
       // Sample k carries k + 2/64 in its third number (sample_values.hpp).
       const double v = std::stod(value);
@@ -89,6 +92,14 @@ TEST_CASE("aeroworks monitor prints live lines and records every topic of anothe
                             "ControlInput", "MotionInput"}) {
     CAPTURE(topic);
     CHECK(rows_per_topic[topic] > 0);
+  }
+  // Every sample: the peer writes each state topic once a frame, so each was recorded as
+  // often as the aircraft's, give or take the frame the monitor joined or left in.
+  const auto frames = static_cast<long>(samples_per_topic["AircraftState"].size());
+  CHECK(frames > 20);
+  for (const char* topic : {"MotionCue", "PlatformState"}) {
+    CAPTURE(topic);
+    CHECK(std::abs(static_cast<long>(samples_per_topic[topic].size()) - frames) <= 1);
   }
   std::filesystem::remove(csv);
 }
