@@ -86,22 +86,45 @@ void check_gear_at_start(const Scenario& sc, const ac::Aircraft& aircraft,
 }
 
 // Flap settings the scenario sets or ramps to must be ones the aircraft has: its log would
-// record a setting its airframe never took. (Steps, sines and doublets add to whatever the
-// flaps are at; the airframe holds their sum to its travel.)
+// record a setting its airframe never took. Steps, sines and doublets add to whatever the
+// flaps are at: the command is followed frame by frame, and the first frame it leaves the
+// flaps' travel in is said at the line of the additive input last begun.
 void check_scenario_flaps(const Scenario& scenario, const ac::Aircraft& aircraft) {
-  const auto check = [&](double flaps_deg, int line, const std::string& path) {
+  const auto check = [&](double flaps_deg, int line, const std::string& path,
+                         const std::string& when) {
     const std::string problem = ac::flap_setting_problem(aircraft, flaps_deg);
-    if (!problem.empty()) detail::throw_at(scenario.file, line, path, problem);
+    if (!problem.empty()) detail::throw_at(scenario.file, line, path, when + problem);
   };
   if (scenario.initial.flaps_line > 0) {
     check(scenario.initial.controls.flaps_deg, scenario.initial.flaps_line,
-          "initial.controls.flaps_deg");
+          "initial.controls.flaps_deg", "");
   }
+  const auto additive = [](const ControlInput& in) {
+    return in.control == Control::flaps_deg && in.shape != InputShape::set &&
+           in.shape != InputShape::ramp;
+  };
   for (const ControlInput& in : scenario.inputs) {
     if (in.control != Control::flaps_deg) continue;
     const std::string at = "inputs[" + std::to_string(in.index) + "].";
-    if (in.shape == InputShape::set) check(in.value, in.line, at + "set");
-    if (in.shape == InputShape::ramp) check(in.value, in.line, at + "ramp");
+    if (in.shape == InputShape::set) check(in.value, in.line, at + "set", "");
+    if (in.shape == InputShape::ramp) check(in.value, in.line, at + "ramp", "");
+  }
+  if (std::none_of(scenario.inputs.begin(), scenario.inputs.end(), additive)) return;
+  const std::int64_t frames = frame_count(scenario.duration_s, scenario.rate_hz);
+  const ControlInput* last_begun = nullptr;
+  for (std::int64_t k = 0; k < frames; ++k) {
+    const double t = frame_start_s(k, scenario.rate_hz);
+    for (const ControlInput& in : scenario.inputs) {
+      if (additive(in) && in.t_s <= t) last_begun = &in;
+    }
+    if (last_begun == nullptr) continue;
+    const double flaps_deg = controls_at(scenario, t).flaps_deg;
+    static constexpr const char* shapes[] = {"set", "ramp", "step", "sine", "doublet"};
+    check(flaps_deg, last_begun->line,
+          "inputs[" + std::to_string(last_begun->index) + "]." +
+              shapes[static_cast<int>(last_begun->shape)],
+          "at " + format_number(t) + " s it takes the flaps to " + format_number(flaps_deg) +
+              " deg: ");
   }
 }
 

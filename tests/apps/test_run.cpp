@@ -256,6 +256,25 @@ TEST_CASE("flap settings beyond the aircraft's travel fail the run's set-up at t
   CHECK(error_of("full.yaml", [](std::string& t) {
           replace_once(t, "inputs:\n", "inputs:\n  - {t_s: 1, control: flaps_deg, set: 30}\n");
         }) == "no error");
+  // Steps, sines and doublets add to the flaps' 15 deg: followed frame by frame, the first
+  // frame beyond the travel is said at the input's line.
+  CHECK(error_of("step.yaml",
+                 [](std::string& t) {
+                   replace_once(
+                       t, "inputs:\n",
+                       "inputs:\n  - {t_s: 1, control: flaps_deg, step: 30, duration_s: 2}\n");
+                 })
+            .find(": inputs[0].step: at 1 s it takes the flaps to 45 deg: 45 deg is outside") !=
+        std::string::npos);
+  CHECK(error_of("sine.yaml", [](std::string& t) {
+          replace_once(t, "inputs:\n",
+                       "inputs:\n  - {t_s: 1, control: flaps_deg, sine: 20, frequency_hz: 1, "
+                       "duration_s: 2}\n");
+        }).find(": inputs[0].sine: at 1.") != std::string::npos);
+  CHECK(error_of("small-doublet.yaml", [](std::string& t) {
+          replace_once(t, "inputs:\n",
+                       "inputs:\n  - {t_s: 1, control: flaps_deg, doublet: 10, duration_s: 2}\n");
+        }) == "no error");
 }
 
 TEST_CASE("a fault ends the run with status 1, parked, and says when and why") {
