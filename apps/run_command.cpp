@@ -328,7 +328,7 @@ int run(const RunOptions& o) {
   columns.emplace_back("input_health");  // LinkHealth: 0 live, 1 holding, 2 lost
   std::vector<ExpectCheck> checks;
   for (const Expectation& x : sc.expect) {
-    const auto& cols = run_log_columns();
+    const auto& cols = columns;  // the log's, input_source and input_health included
     const auto it = std::find(cols.begin(), cols.end(), x.column);
     if (it == cols.end()) {
       throw std::runtime_error(

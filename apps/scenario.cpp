@@ -300,7 +300,18 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
   }
   if (root.has("expect")) {
     const YamlList l = root.list("expect");
-    for (std::size_t i = 0; i < l.size(); ++i) s.expect.push_back(read_expectation(l.map(i)));
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      s.expect.push_back(read_expectation(l.map(i)));
+      // A check from after the last frame on could never apply.
+      const double after_s = s.expect.back().after_s;
+      if (!(after_s >= 0.0 && after_s <= last_frame_s + 1e-9)) {
+        l.map(i).fail("after_s", "must lie in [0, " + format_number(last_frame_s) +
+                                     "], the run's frames (duration_s " +
+                                     format_number(s.duration_s) + " at " +
+                                     format_number(s.rate_hz) + " Hz): " + format_number(after_s) +
+                                     " would never be checked");
+      }
+    }
   }
   root.finish();
   std::stable_sort(s.inputs.begin(), s.inputs.end(),

@@ -348,6 +348,14 @@ TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
   const auto s = summary(dir);
   REQUIRE(s["expect_failures"].size() == 1);
   CHECK(s["expect_failures"][0].get<std::string>().find("alt_m") != std::string::npos);
+  // The input columns are log columns too: a scripted run's controls are the script's (0)
+  // and live (0) throughout.
+  const auto inputs = scenario_copy("cruise.yaml", dir / "inputs.yaml", [](std::string& text) {
+    replace_once(text, "{column: alt_m, min: 995, max: 1005}",
+                 "{column: input_source, max: 0}\n  - {column: input_health, max: 0}");
+  });
+  CHECK(run_aeroworks(inputs.string() + " --fast --duration 2 --out " +
+                      (dir / "inputs").string()) == 0);
 }
 
 TEST_CASE("a start with the gear pressed deep into the runway fails before the first frame") {
