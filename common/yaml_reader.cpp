@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 namespace aw {
 namespace detail {
@@ -54,12 +55,16 @@ YamlMap YamlMap::load_file(const std::filesystem::path& file) {
 namespace {
 
 // yaml-cpp keeps the first of two equal keys in a mapping and drops the other without a
-// word; a data file read strictly must not say one thing twice.
-void refuse_duplicate_keys(const YAML::Node& node, const std::string& file,
-                           const std::string& path) {
+// word; a data file read strictly must not say one thing twice. An alias (*name) is the
+// anchored node itself, not a copy: each collection is checked once, found by where it
+// stands in the text, so that a few kilobytes of aliases of aliases (a billion nodes
+// when expanded) cost what their text does.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path,
+                           std::unordered_set<int>& checked) {
+  if ((node.IsSequence() || node.IsMap()) && !checked.insert(node.Mark().pos).second) return;
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      refuse_duplicate_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+      refuse_duplicate_keys(node[i], file, path + "[" + std::to_string(i) + "]", checked);
     }
   } else if (node.IsMap()) {
     std::vector<std::pair<std::string, int>> seen;  // key, line
@@ -75,7 +80,7 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& file,
         }
         seen.emplace_back(key, detail::line_of(it->first));
       }
-      refuse_duplicate_keys(it->second, file, key_path);
+      refuse_duplicate_keys(it->second, file, key_path, checked);
     }
   }
 }
@@ -96,7 +101,8 @@ YamlMap YamlMap::load_string(std::string_view text, std::string file_name) {
     detail::throw_at(*file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) detail::throw_at(*file, detail::line_of(root), "", "expected a mapping");
-  refuse_duplicate_keys(root, *file, "");
+  std::unordered_set<int> checked;
+  refuse_duplicate_keys(root, *file, "", checked);
   return YamlMap(root, file, "");
 }
 

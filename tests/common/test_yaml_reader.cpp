@@ -94,6 +94,28 @@ TEST_CASE("a key said twice in one mapping is refused at its second line") {
         "no error");
 }
 
+TEST_CASE("aliases of aliases are read as the nodes they name, not expanded") {
+  // Nine levels of ten aliases each: a billion nodes expanded, 1.3 kB of text. Checked
+  // once per node the text holds, it loads at once; the value is then no number.
+  std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 9; ++level) {
+    const std::string name = std::to_string(level);
+    const std::string prev = std::string("*l").append(std::to_string(level - 1));
+    text.append("l").append(name).append(": &l").append(name).append(" [").append(prev);
+    for (int i = 1; i < 10; ++i) text.append(", ").append(prev);
+    text.append("]\n");
+  }
+  text += "mass_kg: *l9\n";
+  const YamlMap m = YamlMap::load_string(text, "bomb.yaml");
+  // (At the line of the node the alias names.)
+  CHECK(error_of([&] { (void)m.get<double>("mass_kg"); }).starts_with("bomb.yaml:10: mass_kg: "));
+  // An anchored mapping used twice is checked for duplicate keys once, at its own lines.
+  CHECK(error_of([] { (void)YamlMap::load_string("a: &m {t: 1, t: 2}\nb: *m\n", "t.yaml"); }) ==
+        "t.yaml:1: a.t: duplicate key (first given on line 1)");
+  const YamlMap shared = YamlMap::load_string("a: &m {t: 1}\nb: *m\n", "t.yaml");
+  CHECK(shared.map("b").get<double>("t") == 1.0);
+}
+
 TEST_CASE("a file holds one document") {
   const std::string e = error_of([] { (void)YamlMap::load_string("a: 1\n---\nb: 2\n", "t.yaml"); });
   CHECK(e.starts_with("t.yaml:3: "));
