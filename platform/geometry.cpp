@@ -232,13 +232,15 @@ Geometry read_geometry(const YamlMap& root) {
 
   const Feasibility f = assess(g, neutral_pose(g));
   if (!f.feasible()) {
-    root.fail(std::string("the neutral pose is not feasible (") +
-              (!f.reachable ? "a servo cannot reach it"
-               : !f.within_limits
-                   ? "an actuator is outside its limits"
-                   : "condition number " + std::to_string(f.conditioning.condition_number) +
-                         " exceeds max_condition_number") +
-              ")");
+    root.fail("actuator",
+              std::string("the neutral pose is not feasible (") +
+                  (!f.reachable ? (g.type == ActuatorType::rotary_servo ? "a servo cannot reach it"
+                                                                        : "a leg cannot reach it")
+                   : !f.within_limits
+                       ? "an actuator is outside its limits"
+                       : "condition number " + std::to_string(f.conditioning.condition_number) +
+                             " exceeds max_condition_number") +
+                  ")");
   }
   return g;
 }
