@@ -77,12 +77,14 @@ void add_solver_counts(IntegratorStats& total, const IntegratorStats& more) {
 
 // Whether a brake command has fallen to half or less of what it was when the kept
 // Jacobian was taken, counted from 0.05 (about mu_roll / (mu_brake - mu_roll)) so that
-// the tyres' friction slope, which the brake scales, has at least halved: 5 refreshes
-// over a whole release, none for a brake that is applied.
+// the tyres' friction slope, which the brake scales, has at least halved: two refreshes
+// for a release within one frame under the linear hold (the first frame's Jacobian is
+// taken as its ramp begins), four for one ramped over a second, none for brakes applied.
+// A non-finite command is a released brake, as the gear takes it.
 bool brakes_released(const std::array<double, 2>& at_jacobian, const ControlInputs& now) {
-  const auto released = [](double was, double is) {
-    if (!std::isfinite(was) || !std::isfinite(is)) return false;
-    return std::clamp(was, 0.0, 1.0) + 0.05 > 2.0 * (std::clamp(is, 0.0, 1.0) + 0.05);
+  const auto brake = [](double b) { return std::isfinite(b) ? std::clamp(b, 0.0, 1.0) : 0.0; };
+  const auto released = [&](double was, double is) {
+    return brake(was) + 0.05 > 2.0 * (brake(is) + 0.05);
   };
   return released(at_jacobian[0], now.brake_left) || released(at_jacobian[1], now.brake_right);
 }
@@ -484,11 +486,12 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls, ControlHo
   // Under a step hold Adams needs a restart at every change, BDF only when its last step
   // ran past the frame's start (see the header). Under a linear hold the inputs are
   // continuous and every frame ends on a step: neither needs one.
-  if (inputs_change && ((adams_ && !holding_linearly_) || solver_is_past(t_))) restart();
   // BDF: brakes released since the last Jacobian leave it far stiffer than the tyres now
   // are (see jacobian_reuse_age_s): a restart with a fresh one.
-  if (!adams_ && !jacobian_.empty() && brakes_released(jacobian_brakes_, controls_)) {
-    jacobian_.clear();
+  const bool released =
+      !adams_ && !jacobian_.empty() && brakes_released(jacobian_brakes_, controls_);
+  if (released) jacobian_.clear();
+  if (released || (inputs_change && ((adams_ && !holding_linearly_) || solver_is_past(t_)))) {
     restart();
   }
 

@@ -275,8 +275,8 @@ int run(const RunOptions& o) {
     }
     comms::SerialConfig config;
     config.device = o.serial;
-    // A link that cannot take a frame waits for room at most a quarter of a frame (none
-    // from 400 Hz on, where that is under a millisecond), so the loop keeps its deadlines.
+    // A link that cannot take a frame waits for room at most a quarter of a frame, in whole
+    // milliseconds (none from about 250 Hz on), so the loop keeps its deadlines.
     config.write_wait =
         std::min(config.write_wait, std::chrono::duration_cast<std::chrono::milliseconds>(
                                         std::chrono::duration<double>(dt / 4.0)));
@@ -527,10 +527,19 @@ int run(const RunOptions& o) {
       // from there. Connected for the first time after the first frame, they have heard
       // nothing of this run: they are where the last one parked them, and the platform
       // rises from the park pose into the cue.
+      // A link whose output was full and has room again is the same: the servos hold what
+      // last got through.
+      const bool was_stalled = port->stalled();
       maestro->service();
       const std::uint64_t connects = port->counters().connects;
-      if (connects > connects_seen && connects_seen > 0 && sent) {
-        sim.actuators_rest_at(sent->pose, sent->positions);
+      const bool drained =
+          was_stalled && !port->stalled() && port->state() == comms::LinkState::connected;
+      if ((connects > connects_seen && connects_seen > 0) || drained) {
+        if (sent) {
+          sim.actuators_rest_at(sent->pose, sent->positions);
+        } else if (frames > 0) {
+          sim.actuators_rest_in_park();
+        }
       } else if (connects > connects_seen && !sent && frames > 0) {
         sim.actuators_rest_in_park();
       }
@@ -596,7 +605,8 @@ int run(const RunOptions& o) {
       timing.jitter_s = jitter.take(pacer.wakeup_jitter_s());
       timing.frames = frames + 1;
       timing.overruns = pacer.overruns();
-      publisher->publish(f, com_of(port.get(), stall_said) == ComState::connected, timing);
+      // DDS's COM is the port's state (open or not), as the topics document it.
+      publisher->publish(f, com_of(port.get(), false) == ComState::connected, timing);
       publish_s.push_back(monotonic_s() - publish_started);
     }
     run_log_row(f, row);

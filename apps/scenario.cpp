@@ -302,14 +302,16 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
     const YamlList l = root.list("expect");
     for (std::size_t i = 0; i < l.size(); ++i) {
       s.expect.push_back(read_expectation(l.map(i)));
-      // A check from after the last frame on could never apply.
+      // A log row is stamped with its frame's end; a check from after the scenario's last
+      // row on (its last frame's end) would apply to the park alone, or to nothing.
       const double after_s = s.expect.back().after_s;
-      if (!(after_s >= 0.0 && after_s <= last_frame_s + 1e-9)) {
-        l.map(i).fail("after_s", "must lie in [0, " + format_number(last_frame_s) +
-                                     "], the run's frames (duration_s " +
+      const double last_row_s = static_cast<double>(frames) / s.rate_hz;
+      if (!(after_s >= 0.0 && after_s <= last_row_s + 1e-9)) {
+        l.map(i).fail("after_s", "must lie in [0, " + format_number(last_row_s) +
+                                     "], the scenario's log rows (duration_s " +
                                      format_number(s.duration_s) + " at " +
                                      format_number(s.rate_hz) + " Hz): " + format_number(after_s) +
-                                     " would never be checked");
+                                     " would check none of them");
       }
     }
   }

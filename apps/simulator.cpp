@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "aircraft/airframe.hpp"
 #include "aircraft/equations_of_motion.hpp"
@@ -87,8 +88,9 @@ void check_gear_at_start(const Scenario& sc, const ac::Aircraft& aircraft,
 
 // Flap settings the scenario sets or ramps to must be ones the aircraft has: its log would
 // record a setting its airframe never took. Steps, sines and doublets add to whatever the
-// flaps are at: the command is followed frame by frame, and the first frame it leaves the
-// flaps' travel in is said at the line of the additive input last begun.
+// flaps are at: the command is followed over the frames in which it can change, and the
+// first frame it leaves the flaps' travel in is said at the line of the additive input
+// last begun.
 void check_scenario_flaps(const Scenario& scenario, const ac::Aircraft& aircraft) {
   const auto check = [&](double flaps_deg, int line, const std::string& path,
                          const std::string& when) {
@@ -110,16 +112,31 @@ void check_scenario_flaps(const Scenario& scenario, const ac::Aircraft& aircraft
     if (in.shape == InputShape::ramp) check(in.value, in.line, at + "ramp", "");
   }
   if (std::none_of(scenario.inputs.begin(), scenario.inputs.end(), additive)) return;
+  // The flap command changes only while a flap input runs (a ramp, a sine, a doublet, a
+  // step held for a while) and is constant between: the frames that start within each
+  // flap input's time, and the one after it, see every value it takes.
   const std::int64_t frames = frame_count(scenario.duration_s, scenario.rate_hz);
-  const ControlInput* last_begun = nullptr;
-  for (std::int64_t k = 0; k < frames; ++k) {
+  std::vector<std::int64_t> checked;
+  for (const ControlInput& in : scenario.inputs) {
+    if (in.control != Control::flaps_deg) continue;
+    const auto first = static_cast<std::int64_t>(std::ceil(in.t_s * scenario.rate_hz - 1e-9));
+    const auto last = static_cast<std::int64_t>(
+        std::floor((in.t_s + in.duration_s) * scenario.rate_hz + 1e-9) + 1.0);
+    for (std::int64_t k = std::max<std::int64_t>(first, 0); k <= std::min(last, frames - 1); ++k) {
+      checked.push_back(k);
+    }
+  }
+  std::sort(checked.begin(), checked.end());
+  checked.erase(std::unique(checked.begin(), checked.end()), checked.end());
+  static constexpr const char* shapes[] = {"set", "ramp", "step", "sine", "doublet"};
+  for (const std::int64_t k : checked) {
     const double t = frame_start_s(k, scenario.rate_hz);
+    const ControlInput* last_begun = nullptr;
     for (const ControlInput& in : scenario.inputs) {
       if (additive(in) && in.t_s <= t) last_begun = &in;
     }
     if (last_begun == nullptr) continue;
     const double flaps_deg = controls_at(scenario, t).flaps_deg;
-    static constexpr const char* shapes[] = {"set", "ramp", "step", "sine", "doublet"};
     check(flaps_deg, last_begun->line,
           "inputs[" + std::to_string(last_begun->index) + "]." +
               shapes[static_cast<int>(last_begun->shape)],

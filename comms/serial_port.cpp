@@ -320,7 +320,16 @@ bool SerialPort::hung_up() {
 
 void SerialPort::service(SteadyClock::time_point now) {
   if (state_ == LinkState::connected) {
-    if (has_pending_tail()) flush_pending(SteadyClock::now());
+    if (has_pending_tail()) {
+      flush_pending(SteadyClock::now());
+    } else if (stalled_) {
+      // Nothing left to finish: the stall ends when the output has room again.
+      short revents = 0;
+      if (poll_one(fd_.get(), POLLOUT, std::chrono::milliseconds(0), revents) > 0 &&
+          (revents & POLLOUT) != 0) {
+        stalled_ = false;
+      }
+    }
     if (state_ == LinkState::connected && hung_up()) {
       lose("poll " + config_.device + ": device hung up", now);
     }

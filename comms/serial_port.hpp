@@ -15,8 +15,9 @@
 //
 // A device that is there but takes nothing (a peer that stopped reading, a full USB
 // buffer): the first frame that finds no room within write_wait marks the port stalled,
-// and until a frame's last byte goes out again no write waits at all. A stalled link so
-// costs its caller one write_wait, and then drops frames at once instead of a wait each.
+// and until a frame's last byte goes out again (or service() finds room) no write waits
+// at all. A stalled link so costs its caller one write_wait, and then drops frames at
+// once instead of a wait each.
 //
 // A vanished device (EIO, POLLHUP/POLLERR, a failed write) closes the port and counts a
 // disconnect; service() reopens the same path with exponential back-off.
@@ -107,8 +108,9 @@ class SerialPort {
   // of bytes stored (0 when nothing came or the port is not connected).
   std::size_t read(std::span<std::uint8_t> into, std::chrono::milliseconds wait);
 
-  // Finishes a pending frame tail, notices a hang-up while idle, and reopens the device
-  // when the back-off delay has passed. Call once per frame.
+  // Finishes a pending frame tail (or, stalled with none, sees whether the output has room
+  // again), notices a hang-up while idle, and reopens the device when the back-off delay
+  // has passed. Call once per frame.
   void service(SteadyClock::time_point now = SteadyClock::now());
 
   // Closes the port on purpose: state `disconnected`, no reconnect until open().

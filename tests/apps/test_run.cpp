@@ -762,6 +762,18 @@ TEST_CASE("a stalled serial link: every frame counted as sent arrives whole") {
     return e["event"].template get<std::string>().find("takes no data") != std::string::npos;
   }));
   CHECK(summary(dir)["timing"]["overruns"].get<long>() < 100);
+  // Drained, the platform goes on from the last targets that got through: the frames the
+  // peer received never step further than the rise and park themselves do.
+  std::vector<std::vector<int>> f;
+  for (const auto& c : decoded.commands) {
+    if (c.name == "set_multiple_targets") f.push_back(c.values);
+  }
+  REQUIRE(f.size() > 100);
+  int most = 0;
+  for (std::size_t k = 1; k < f.size(); ++k) {
+    for (std::size_t i = 0; i < 6; ++i) most = std::max(most, std::abs(f[k][i] - f[k - 1][i]));
+  }
+  CHECK(most <= 10);  // 3 at most; 302 when the first frame after the stall jumped
 }
 
 TEST_CASE("an empty --serial device is refused, not taken for no link") {

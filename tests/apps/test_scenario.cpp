@@ -117,10 +117,12 @@ TEST_CASE("bad scenarios fail before the first frame, naming file, line and key"
         std::string::npos);
   CHECK(error_of("expect:\n  - {column: alt_m}\n") ==
         "s.yaml:14: expect[0]: needs at least one of min, max, max_abs");
-  // 30 s at 40 Hz: a check from after the last frame (29.975 s) on could never apply.
+  // 30 s at 40 Hz: log rows at the frames' ends, 0.025 to 30 s; a check from after the
+  // last on could check none of them. From 30 s on it checks the last.
   CHECK(error_of("expect:\n  - {column: alt_m, min: 0, after_s: 100}\n") ==
-        "s.yaml:14: expect[0].after_s: must lie in [0, 29.975], the run's frames (duration_s "
-        "30 at 40 Hz): 100 would never be checked");
+        "s.yaml:14: expect[0].after_s: must lie in [0, 30], the scenario's log rows "
+        "(duration_s 30 at 40 Hz): 100 would check none of them");
+  CHECK(error_of("expect:\n  - {column: alt_m, min: 0, after_s: 30}\n") == "no error");
   CHECK(error_of("expect:\n  - {column: alt_m, min: 0, after_s: -1}\n").find("after_s: must") !=
         std::string::npos);
   CHECK(error_of("durations_s: 3\n") == "s.yaml:13: durations_s: unknown key");

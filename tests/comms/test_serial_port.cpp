@@ -258,16 +258,15 @@ TEST_CASE("a peer that takes nothing costs one wait for room, not one a frame") 
   CHECK(aw::comms::SteadyClock::now() - start < 3s);  // 6 s if each had waited
   CHECK(port.counters().frames_dropped == dropped + 20);
   CHECK(port.counters().stalls == 1);
-  // The peer reads again: the first frame that goes out whole ends the stall.
+  // The peer reads again: service() sees the room (or finishes the tail), the stall ends,
+  // and the next frame goes out.
   const auto give_up = aw::comms::SteadyClock::now() + 5s;
-  WriteResult result = WriteResult::dropped;
-  while (result != WriteResult::sent && aw::comms::SteadyClock::now() < give_up) {
+  while (port.stalled() && aw::comms::SteadyClock::now() < give_up) {
     peer.read_all(5ms);
     port.service();
-    result = port.write_frame(frame.view());
   }
-  CHECK(result == WriteResult::sent);
   CHECK_FALSE(port.stalled());
+  CHECK(port.write_frame(frame.view()) == WriteResult::sent);
   CHECK(port.counters().stalls == 1);
 }
 
