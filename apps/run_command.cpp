@@ -73,6 +73,7 @@ struct ExpectCheck {
   Expectation limit;
   std::size_t column = 0;
   std::optional<std::string> violation;
+  std::int64_t rows = 0;  // rows it applied to (from after_s on)
 };
 
 std::optional<std::string> check(const ExpectCheck& c, double t_s, double v) {
@@ -383,6 +384,7 @@ int run(const RunOptions& o) {
   std::array<double, 6> lo{}, hi{};
   std::uint64_t frames = 0, serial_sent = 0, serial_dropped = 0;
   std::uint16_t maestro_errors_said = 0;
+  bool refused_last = false;  // the last frame refused by the connected port
   bool stall_said = false;    // the link's full output, said on stderr and shown by COM
   double last_stall_s = 0.0;  // the last frame that found it full
   // The last command the servos were sent, and how many times the port had connected.
@@ -456,6 +458,15 @@ int run(const RunOptions& o) {
       parking = true;
     }
     if (parking && sim.parked()) break;
+    // A park takes 3 s; one restarted by a link that keeps coming back (each reconnect
+    // goes on from the held targets) could take for ever. Ten times that ends the run.
+    if (parking && sim.last().t_s - stop_t_s > 10.0 * MotionTiming{}.park_s) {
+      console.err(
+          "{}aeroworks run: t {:.2f} s: the platform did not finish parking in {:g} s; "
+          "stopping (summary.json: parked false)\n",
+          terminal ? "\r\x1b[K" : "", sim.last().t_s, 10.0 * MotionTiming{}.park_s);
+      break;
+    }
     pacer.wait_next();
     const double started = monotonic_s();
     if (!parking) {
@@ -527,21 +538,24 @@ int run(const RunOptions& o) {
       // from there. Connected for the first time after the first frame, they have heard
       // nothing of this run: they are where the last one parked them, and the platform
       // rises from the park pose into the cue.
-      // A link whose output was full and has room again is the same: the servos hold what
-      // last got through.
-      const bool was_stalled = port->stalled();
       maestro->service();
       const std::uint64_t connects = port->counters().connects;
-      const bool drained =
-          was_stalled && !port->stalled() && port->state() == comms::LinkState::connected;
-      if ((connects > connects_seen && connects_seen > 0) || drained) {
-        if (sent) {
+      if (connects > connects_seen && frames > 0) {
+        if (sent && connects_seen > 0) {
           sim.actuators_rest_at(sent->pose, sent->positions);
-        } else if (frames > 0) {
+        } else if (!sent) {
           sim.actuators_rest_in_park();
         }
-      } else if (connects > connects_seen && !sent && frames > 0) {
-        sim.actuators_rest_in_park();
+      } else if (refused_last) {
+        // The last frame was refused by the connected port (its output full): the servos
+        // hold what last got through. The limiter goes on from there within the servos'
+        // limits; the supervisor's moves, a park among them, run on (restarting them at
+        // every refusal would never let a park end on a link that drains too slowly).
+        if (sent) {
+          sim.actuators_held_at(sent->pose, sent->positions);
+        } else {
+          sim.actuators_held_at(sim.park_command().pose, sim.park_command().positions);
+        }
       }
       connects_seen = connects;
     }
@@ -590,12 +604,14 @@ int run(const RunOptions& o) {
       // A target that cannot be encoded is never sent: the frame is dropped and counted.
       // Nor is a frame while the link is down: it reconnects in service() alone, above. A
       // pending frame is written whole before the next one: it reaches the servos too.
-      if (ok && port->state() == comms::LinkState::connected &&
-          maestro->send_targets(targets) != comms::WriteResult::dropped) {
+      const bool connected = port->state() == comms::LinkState::connected;
+      if (ok && connected && maestro->send_targets(targets) != comms::WriteResult::dropped) {
         ++serial_sent;
         sent = SentCommand{f.command.pose, f.command.positions};
+        refused_last = false;
       } else {
         ++serial_dropped;
+        refused_last = connected;
       }
     }
     compute_s.push_back(monotonic_s() - started);
@@ -623,6 +639,7 @@ int run(const RunOptions& o) {
       }
     }
     for (ExpectCheck& c : checks) {
+      if (f.t_s >= c.limit.after_s) ++c.rows;
       if (!c.violation) c.violation = check(c, f.t_s, row[c.column]);
     }
     for (std::size_t i = 0; i < 6; ++i) {
@@ -778,6 +795,18 @@ int run(const RunOptions& o) {
     if (c.violation) failed.push_back(*c.violation);
   }
   s["expect_failures"] = failed;
+  // A check that applied to no row (its after_s beyond a shortened run) passed by default:
+  // said, not counted as passed.
+  nlohmann::json unchecked = nlohmann::json::array();
+  for (const ExpectCheck& c : checks) {
+    if (c.rows > 0) continue;
+    unchecked.push_back(fmt::format(
+        "{} (expect, line {}): no row was checked, after_s {:g} s; the run's last row is at "
+        "{:.3f} s",
+        c.limit.column, c.limit.line, c.limit.after_s, sim.last().t_s));
+    console.err("aeroworks run: {}\n", unchecked.back().get<std::string>());
+  }
+  s["expect_unchecked"] = unchecked;
   {
     std::ofstream f(summary_path);
     f << s.dump(2) << "\n";

@@ -277,6 +277,10 @@ void Simulator::input_restored() {
 
 void Simulator::actuators_rest_at(const pf::Pose& pose, const pf::PerLeg& positions) {
   supervisor_.restart_from(pf::head_pose_from(setup_.geometry, pose));
+  actuators_held_at(pose, positions);
+}
+
+void Simulator::actuators_held_at(const pf::Pose& pose, const pf::PerLeg& positions) {
   limiter_.pose = pose;
   limiter_.positions = positions;
   limiter_.targets = positions;

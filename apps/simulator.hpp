@@ -98,6 +98,14 @@ class Simulator {
   // starts its park or washout over), so the platform returns smoothly instead of in one
   // frame.
   void actuators_rest_at(const platform::Pose& pose, const platform::PerLeg& positions);
+  // The actuators are known to hold an earlier frame's command (the frames since did not
+  // reach them: the link refused them), but the motion goes on: the limiter alone goes on
+  // from there at rest, within the actuators' speed and acceleration, towards what the
+  // supervisor asks, whose transitions (a park) run on undisturbed.
+  void actuators_held_at(const platform::Pose& pose, const platform::PerLeg& positions);
+  // The limiter's command at rest in the park pose (what servos that never heard a frame
+  // of this run hold).
+  const platform::LimitedCommand& park_command() const { return park_command_; }
   // The actuators are taken to rest in the park pose, where the run began: for servos
   // that hear their first command only now (a link first connected mid-run), the place
   // they were last left. The supervisor blends from the park into the cue over the engage

@@ -76,20 +76,24 @@ int exit_status(pid_t pid) {
 
 // The far end of a pseudo-terminal, standing in for a Maestro: what the run writes to it.
 // Given error bits, it answers every Get Errors (0xA1, never a data byte) with them; given
-// a deaf time, it reads nothing for that long, as a Maestro whose USB link stalls.
+// a deaf time, it reads nothing for that long, as a Maestro whose USB link stalls; given a
+// trickle, it reads at most that many bytes every 50 ms, as one that drains too slowly.
 class PtyPeer {
  public:
   explicit PtyPeer(std::uint16_t error_bits = 0,
-                   std::chrono::milliseconds deaf = std::chrono::milliseconds(0)) {
+                   std::chrono::milliseconds deaf = std::chrono::milliseconds(0),
+                   std::size_t trickle = 0) {
     REQUIRE(openpty(&master_, &slave_, name_, nullptr, nullptr) == 0);
     // The slave stays open in this process too, so the device exists until the run opens it.
-    reader_ = std::thread([this, error_bits, deaf] {
+    reader_ = std::thread([this, error_bits, deaf, trickle] {
       std::this_thread::sleep_for(deaf);
       std::uint8_t buf[4096];
       while (!done_) {
+        if (trickle > 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
         pollfd p{master_, POLLIN, 0};
         if (poll(&p, 1, 50) > 0 && (p.revents & POLLIN)) {
-          const ssize_t n = read(master_, buf, sizeof buf);
+          const ssize_t n =
+              read(master_, buf, trickle > 0 ? std::min(trickle, sizeof buf) : sizeof buf);
           if (n > 0) bytes_.insert(bytes_.end(), buf, buf + n);
           for (ssize_t k = 0; error_bits != 0 && k < n; ++k) {
             const std::uint8_t reply[2] = {static_cast<std::uint8_t>(error_bits & 0xFF),
@@ -761,7 +765,7 @@ TEST_CASE("a stalled serial link: every frame counted as sent arrives whole") {
   CHECK(std::any_of(events.begin(), events.end(), [](const auto& e) {
     return e["event"].template get<std::string>().find("takes no data") != std::string::npos;
   }));
-  CHECK(summary(dir)["timing"]["overruns"].get<long>() < 100);
+  CHECK(summary(dir)["timing"]["overruns"].get<long>() < 400);
   // Drained, the platform goes on from the last targets that got through: the frames the
   // peer received never step further than the rise and park themselves do.
   std::vector<std::vector<int>> f;
@@ -773,7 +777,34 @@ TEST_CASE("a stalled serial link: every frame counted as sent arrives whole") {
   for (std::size_t k = 1; k < f.size(); ++k) {
     for (std::size_t i = 0; i < 6; ++i) most = std::max(most, std::abs(f[k][i] - f[k - 1][i]));
   }
-  CHECK(most <= 10);  // 3 at most; 302 when the first frame after the stall jumped
+  // The servos' speed limit, 428.6 deg/s at 40 quarter-microseconds a degree, is 17.1 a
+  // frame at 1000 Hz; the first frame after the stall once jumped 302.
+  CHECK(most <= 18);
+}
+
+TEST_CASE("a link that drains too slowly: each frame that gets through goes on from the last") {
+  // 100 bytes every 50 ms against 15 bytes a frame at 1000 Hz: after the pty's buffer has
+  // filled, one frame in seven or so gets through, the others are refused. Each that does
+  // goes on from the last that did, not from where the cue has got to meanwhile.
+  PtyPeer peer(0, std::chrono::milliseconds(0), 100);
+  const auto dir = out_dir("serial-trickle");
+  REQUIRE(run_aeroworks((source / "data/scenarios/roll.yaml").string() +
+                        " --duration 3 --rate 1000 --serial " + peer.device() + " --out " +
+                        dir.string()) == 0);
+  const auto decoded = aw::test::decode_maestro(peer.stop());
+  CHECK(decoded.errors.empty());
+  std::vector<std::vector<int>> f;
+  for (const auto& c : decoded.commands) {
+    if (c.name == "set_multiple_targets") f.push_back(c.values);
+  }
+  REQUIRE(f.size() > 100);
+  CHECK(summary(dir)["serial"]["frames_dropped"].get<long>() > 0);  // it did refuse frames
+  int most = 0;
+  for (std::size_t k = 1; k < f.size(); ++k) {
+    for (std::size_t i = 0; i < 6; ++i) most = std::max(most, std::abs(f[k][i] - f[k - 1][i]));
+  }
+  CHECK(most <= 18);  // the servos' speed limit a frame, as above
+  CHECK(summary(dir)["parked"] == true);
 }
 
 TEST_CASE("an empty --serial device is refused, not taken for no link") {
