@@ -360,6 +360,17 @@ TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
   });
   CHECK(run_aeroworks(inputs.string() + " --fast --duration 2 --out " +
                       (dir / "inputs").string()) == 0);
+  // A check from 25 s on in a run cut to 2 s applies to no row: said, not passed quietly.
+  const auto late = scenario_copy("cruise.yaml", dir / "late.yaml", [](std::string& text) {
+    replace_once(text, "{column: alt_m, min: 995, max: 1005}",
+                 "{column: alt_m, max: 0, after_s: 25}");
+  });
+  CHECK(run_aeroworks(late.string() + " --fast --duration 2 --out " + (dir / "late").string() +
+                      " 2>/dev/null") == 0);
+  const auto unchecked = summary(dir / "late")["expect_unchecked"];
+  REQUIRE(unchecked.size() == 1);
+  CHECK(unchecked[0].get<std::string>().find("no row was checked, after_s 25 s") !=
+        std::string::npos);
 }
 
 TEST_CASE("a start with the gear pressed deep into the runway fails before the first frame") {
