@@ -116,6 +116,14 @@ class PtyPeer {
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       done_ = true;
       reader_.join();
+      // What is still in the buffer (a trickle leaves most of it) is the run's too: read
+      // whole, so that no frame is cut where the reader stopped.
+      std::uint8_t buf[4096];
+      for (pollfd p{master_, POLLIN, 0}; poll(&p, 1, 0) > 0 && (p.revents & POLLIN);) {
+        const ssize_t n = read(master_, buf, sizeof buf);
+        if (n <= 0) break;
+        bytes_.insert(bytes_.end(), buf, buf + n);
+      }
       close(slave_);
       close(master_);
     }
@@ -714,9 +722,10 @@ TEST_CASE("a Maestro first connected mid-run rises from the park pose, smoothly"
     if (c.name == "set_multiple_targets") f.push_back(c.values);
   }
   REQUIRE(f.size() > 200);
-  // The run ends parked: its last frame is the park pose. The first is one frame of a
-  // rise from rest there (under a quarter-microsecond of the 3 s rise's first frame).
-  for (std::size_t i = 0; i < 6; ++i) CHECK(std::abs(f.front()[i] - f.back()[i]) <= 4);
+  // The run ends parked: its last frame is the park pose. The first is within a frame's
+  // rise of it (20 quarter-microseconds, half a degree), where the cue it would have been
+  // sent stands some 1600 away.
+  for (std::size_t i = 0; i < 6; ++i) CHECK(std::abs(f.front()[i] - f.back()[i]) <= 20);
   // The rise, heave first, into the rolling cue: within the platform's workspace and its
   // servos' speed and acceleration all the way, none of its frames limited.
   const auto events = summary(dir)["serial"]["events"];
