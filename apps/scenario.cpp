@@ -159,20 +159,22 @@ InitialCondition read_initial(const YamlMap& m) {
   return ic;
 }
 
+// The keys that name an input's shape, in InputShape's order.
+constexpr const char* shape_names[] = {"set", "ramp", "step", "sine", "doublet"};
+
 ControlInput read_input(const YamlMap& m, double duration_s) {
   ControlInput in;
   in.t_s = m.in_range("t_s", 0.0, duration_s);
   in.control = parse_control(m, "control");
-  const char* shapes[] = {"set", "ramp", "step", "sine", "doublet"};
   int found = 0;
   for (int k = 0; k < 5; ++k) {
-    if (m.has(shapes[k])) {
+    if (m.has(shape_names[k])) {
       ++found;
       in.shape = static_cast<InputShape>(k);
     }
   }
   if (found != 1) m.fail("exactly one of set, ramp, step, sine or doublet is needed");
-  const std::string shape = shapes[static_cast<int>(in.shape)];
+  const std::string shape = shape_names[static_cast<int>(in.shape)];
   const bool additive = in.shape == InputShape::step || in.shape == InputShape::sine ||
                         in.shape == InputShape::doublet;
   in.value = control_value(m, shape, in.control, additive);
@@ -252,6 +254,10 @@ std::filesystem::path resolve(const YamlMap& m, const std::string& key,
 
 const char* to_string(Control control) {
   return info(control).name;
+}
+
+const char* to_string(InputShape shape) {
+  return shape_names[static_cast<int>(shape)];
 }
 
 Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder) {

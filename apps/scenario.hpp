@@ -135,5 +135,6 @@ aircraft::ControlInputs controls_at(const Scenario& scenario, double t_s);
 std::vector<Event> events_between(const Scenario& scenario, double t0_s, double t1_s);
 
 const char* to_string(Control control);
+const char* to_string(InputShape shape);  // its key in a scenario's inputs
 
 }  // namespace aw::apps

@@ -128,7 +128,6 @@ void check_scenario_flaps(const Scenario& scenario, const ac::Aircraft& aircraft
   }
   std::sort(checked.begin(), checked.end());
   checked.erase(std::unique(checked.begin(), checked.end()), checked.end());
-  static constexpr const char* shapes[] = {"set", "ramp", "step", "sine", "doublet"};
   for (const std::int64_t k : checked) {
     const double t = frame_start_s(k, scenario.rate_hz);
     const ControlInput* last_begun = nullptr;
@@ -138,8 +137,7 @@ void check_scenario_flaps(const Scenario& scenario, const ac::Aircraft& aircraft
     if (last_begun == nullptr) continue;
     const double flaps_deg = controls_at(scenario, t).flaps_deg;
     check(flaps_deg, last_begun->line,
-          "inputs[" + std::to_string(last_begun->index) + "]." +
-              shapes[static_cast<int>(last_begun->shape)],
+          "inputs[" + std::to_string(last_begun->index) + "]." + to_string(last_begun->shape),
           "at " + format_number(t) + " s it takes the flaps to " + format_number(flaps_deg) +
               " deg: ");
   }
