@@ -6,6 +6,7 @@
 #include <new>
 
 #include "apps/commands.hpp"
+#include "apps/signals.hpp"
 #include "aw/version.hpp"
 
 int main(int argc, char** argv) {
@@ -34,5 +35,5 @@ int main(int argc, char** argv) {
   if (app.get_subcommands().empty()) {
     fmt::print("{}", app.help());
   }
-  return exit_code;
+  return aw::apps::end_by_stop_signal(exit_code);
 }

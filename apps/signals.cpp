@@ -2,15 +2,18 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 
 namespace aw::apps {
 namespace {
 
-std::atomic<bool> stop_flag{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+// The first stop signal's number; 0 while none has come.
+std::atomic<int> stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
-extern "C" void on_stop_signal(int) {
-  stop_flag.store(true, std::memory_order_relaxed);
+extern "C" void on_stop_signal(int signal) {
+  int none = 0;
+  stop_signal.compare_exchange_strong(none, signal, std::memory_order_relaxed);
 }
 
 }  // namespace
@@ -31,10 +34,31 @@ void install_stop_handlers() {
 }
 
 bool stop_requested() {
-  return stop_flag.load(std::memory_order_relaxed);
+  return stop_signal.load(std::memory_order_relaxed) != 0;
 }
+
+int stop_signal_number() {
+  return stop_signal.load(std::memory_order_relaxed);
+}
+
 void clear_stop_request() {
-  stop_flag.store(false, std::memory_order_relaxed);
+  stop_signal.store(0, std::memory_order_relaxed);
+}
+
+int end_by_stop_signal(int exit_code) {
+  const int signal = stop_signal_number();
+  if (signal == 0 || exit_code != 0) return exit_code;
+  std::fflush(nullptr);
+  struct sigaction fallback {};
+  fallback.sa_handler = SIG_DFL;
+  sigemptyset(&fallback.sa_mask);
+  sigaction(signal, &fallback, nullptr);
+  sigset_t unblock;
+  sigemptyset(&unblock);
+  sigaddset(&unblock, signal);
+  sigprocmask(SIG_UNBLOCK, &unblock, nullptr);
+  std::raise(signal);
+  return 128 + signal;  // not reached: the default action of all three ends the process
 }
 
 }  // namespace aw::apps

@@ -11,6 +11,14 @@ namespace aw::apps {
 // Installs the handlers (once); a second signal while stopping is still only a request.
 void install_stop_handlers();
 bool stop_requested();
+// The signal that asked for the stop, 0 if none did.
+int stop_signal_number();
+// For the end of main, once every output is written and closed: after a stop signal the
+// process ends by that signal, with its default action, so that the shell or the service
+// manager that sent it sees the program stopped by it (a script's loop of runs ends at
+// Ctrl-C instead of going on to the next). Without one, or with a failure's non-zero
+// exit_code (a fault before the signal came), returns exit_code.
+int end_by_stop_signal(int exit_code);
 // For tests and for programs that run several simulations in one process.
 void clear_stop_request();
 

@@ -74,6 +74,13 @@ int exit_status(pid_t pid) {
   return WEXITSTATUS(status);
 }
 
+// The signal that ended the child, 0 if it exited.
+int ending_signal(pid_t pid) {
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  return WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+}
+
 // The far end of a pseudo-terminal, standing in for a Maestro: what the run writes to it.
 // Given error bits, it answers every Get Errors (0xA1, never a data byte) with them; given
 // a deaf time, it reads nothing for that long, as a Maestro whose USB link stalls; given a
@@ -455,14 +462,18 @@ TEST_CASE(
   CHECK(summary(dir)["serial"]["frames_dropped"] == 0);
 }
 
-TEST_CASE("SIGTERM or SIGHUP mid-run parks the platform and leaves a complete, readable log") {
-  for (const int signal : {SIGTERM, SIGHUP}) {  // SIGHUP: the terminal or SSH session closed
+TEST_CASE(
+    "SIGTERM or SIGHUP or SIGINT mid-run parks the platform and leaves a complete log, then the "
+    "process ends by that signal") {
+  // SIGHUP: the terminal or SSH session closed; SIGINT: Ctrl-C. The run ends by the signal
+  // once its outputs are written, so a shell's loop of runs stops at Ctrl-C.
+  for (const int signal : {SIGTERM, SIGHUP, SIGINT}) {
     CAPTURE(signal);
     const auto dir = out_dir("sigterm");
     const pid_t pid = spawn_cruise(dir, {});
     std::this_thread::sleep_for(std::chrono::milliseconds(5000));  // engaged and running
     REQUIRE(kill(pid, signal) == 0);
-    CHECK(exit_status(pid) == 0);
+    CHECK(ending_signal(pid) == signal);
     const auto s = summary(dir);
     CHECK(s["stop_reason"] == "stopped by signal");
     CHECK(s["parked"] == true);
