@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <system_error>
 #include <utility>
 
 namespace aw::apps {
@@ -148,7 +150,7 @@ std::string gnuplot_script(const std::filesystem::path& csv, const std::filesyst
 
 bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& dir,
                 const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error,
-                const PlotAxis& x) {
+                const PlotAxis& x, const std::function<bool()>& cancelled) {
   const std::filesystem::path script = dir / (stem + ".gp");
   {
     std::ofstream f(script);
@@ -179,12 +181,28 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
                               : fmt::format("cannot start gnuplot: {}", std::strerror(spawned));
     return false;
   }
+  // Polled rather than a blocking wait: a signal need not reach this thread (a DDS
+  // participant's threads may take it), so EINTR cannot be relied on to notice a stop.
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, cancelled ? WNOHANG : 0);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) {
       error = fmt::format("gnuplot: {}", std::strerror(errno));
       return false;
     }
+    if (done == 0 && cancelled()) {
+      kill(pid, SIGTERM);
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      std::error_code ignored;
+      std::filesystem::remove(dir / (stem + ".png"), ignored);
+      std::filesystem::remove(dir / (stem + ".svg"), ignored);
+      std::filesystem::remove(log, ignored);
+      error = "stopped by a signal while drawing; the script is " + script.string();
+      return false;
+    }
+    if (done == 0) usleep(50'000);
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     error = WIFEXITED(status)

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,11 @@ std::string gnuplot_script(const std::filesystem::path& csv, const std::filesyst
                            const PlotAxis& x = {});
 
 // Writes the script and runs gnuplot on it. Returns false (with the reason in `error`)
-// when gnuplot is missing or fails; the log itself is unaffected.
+// when gnuplot is missing or fails; the log itself is unaffected. While gnuplot draws,
+// `cancelled` is asked every 50 ms: when it says yes (a stop signal during a long log's
+// plots), gnuplot is ended, its half-written images are removed and the call returns false.
 bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& dir,
                 const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error,
-                const PlotAxis& x = {});
+                const PlotAxis& x = {}, const std::function<bool()>& cancelled = {});
 
 }  // namespace aw::apps

@@ -822,8 +822,15 @@ int run(const RunOptions& o) {
     console.err("aeroworks run: {} (the log ends early; no plots)\n", log_error);
     return 1;
   }
+  // A stop signal that comes while gnuplot draws (a long log's plots take seconds) ends
+  // the drawing: the platform is parked and every other output is written.
   std::string plot_error;
-  if (!draw_plots(out_dir / "log.csv", out_dir, "motion", motion_panels(), plot_error)) {
+  const int signals_before_plots = stop_signal_count();
+  const auto stop_plots = [signals_before_plots] {
+    return stop_signal_count() > signals_before_plots;
+  };
+  if (!draw_plots(out_dir / "log.csv", out_dir, "motion", motion_panels(), plot_error, {},
+                  stop_plots)) {
     console.err("aeroworks run: no plots: {}\n", plot_error);
   }
   if (!o.quiet) {

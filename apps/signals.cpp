@@ -11,9 +11,13 @@ namespace {
 std::atomic<int> stop_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
+// How many stop signals have come.
+std::atomic<int> stop_signals{0};
+
 extern "C" void on_stop_signal(int signal) {
   int none = 0;
   stop_signal.compare_exchange_strong(none, signal, std::memory_order_relaxed);
+  stop_signals.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace
@@ -41,8 +45,13 @@ int stop_signal_number() {
   return stop_signal.load(std::memory_order_relaxed);
 }
 
+int stop_signal_count() {
+  return stop_signals.load(std::memory_order_relaxed);
+}
+
 void clear_stop_request() {
   stop_signal.store(0, std::memory_order_relaxed);
+  stop_signals.store(0, std::memory_order_relaxed);
 }
 
 int end_by_stop_signal(int exit_code) {

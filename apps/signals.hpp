@@ -13,6 +13,8 @@ void install_stop_handlers();
 bool stop_requested();
 // The signal that asked for the stop, 0 if none did.
 int stop_signal_number();
+// How many stop signals have come: one after the stop began asks the rest to be cut short.
+int stop_signal_count();
 // For the end of main, once every output is written and closed: after a stop signal the
 // process ends by that signal, with its default action, so that the shell or the service
 // manager that sent it sees the program stopped by it (a script's loop of runs ends at

@@ -485,6 +485,31 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("a stop signal while gnuplot draws a long log ends the drawing, not the outputs") {
+  // 30 s at 1000 Hz: a 30 MB log whose plots take gnuplot seconds. The script is written
+  // just before gnuplot starts; a SIGINT then is one after the run and its park.
+  const auto dir = out_dir("signal-during-plots");
+  const pid_t pid = spawn_run(source / "data/scenarios/cruise.yaml", dir,
+                              {"--rate", "1000", "--duration", "30", "--fast", "--quiet"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!std::filesystem::exists(dir / "motion.gp") &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  REQUIRE(std::filesystem::exists(dir / "motion.gp"));
+  REQUIRE(kill(pid, SIGINT) == 0);
+  CHECK(ending_signal(pid) == SIGINT);
+  // gnuplot was ended: no half-written image is left; the script stays to draw them later.
+  CHECK_FALSE(std::filesystem::exists(dir / "motion.png"));
+  CHECK_FALSE(std::filesystem::exists(dir / "motion.svg"));
+  CHECK(std::filesystem::exists(dir / "motion.gp"));
+  const auto s = summary(dir);
+  CHECK(s["stop_reason"] == "end of scenario");
+  CHECK(s["parked"] == true);
+  const CsvTable log = read_csv(dir / "log.csv");
+  CHECK(log.rows.size() >= 30 * 1000);
+}
+
 TEST_CASE("a reader of the status output that goes away does not stop the run or its park") {
   // `aeroworks run ... | head -1`: the pipe's reader is gone before the first status line.
   int ends[2];
