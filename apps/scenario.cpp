@@ -162,9 +162,10 @@ InitialCondition read_initial(const YamlMap& m) {
 // The keys that name an input's shape, in InputShape's order.
 constexpr const char* shape_names[] = {"set", "ramp", "step", "sine", "doublet"};
 
-ControlInput read_input(const YamlMap& m, double duration_s) {
+// The time's upper bound, the last frame's start, is read_scenario's check.
+ControlInput read_input(const YamlMap& m) {
   ControlInput in;
-  in.t_s = m.in_range("t_s", 0.0, duration_s);
+  in.t_s = m.non_negative("t_s");
   in.control = parse_control(m, "control");
   int found = 0;
   for (int k = 0; k < 5; ++k) {
@@ -194,9 +195,10 @@ ControlInput read_input(const YamlMap& m, double duration_s) {
   return in;
 }
 
-Event read_event(const YamlMap& m, double duration_s) {
+// As read_input, the upper bound is read_scenario's.
+Event read_event(const YamlMap& m) {
   Event e;
-  e.t_s = m.in_range("t_s", 0.0, duration_s);
+  e.t_s = m.non_negative("t_s");
   const auto kind = m.get<std::string>("event");
   if (kind == "release_brakes") {
     e.kind = EventKind::release_brakes;
@@ -284,7 +286,7 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
   if (root.has("inputs")) {
     const YamlList l = root.list("inputs");
     for (std::size_t i = 0; i < l.size(); ++i) {
-      s.inputs.push_back(read_input(l.map(i), s.duration_s));
+      s.inputs.push_back(read_input(l.map(i)));
       s.inputs.back().index = static_cast<int>(i);
       reached(l.map(i), s.inputs.back().t_s);
     }
@@ -292,7 +294,7 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
   if (root.has("events")) {
     const YamlList l = root.list("events");
     for (std::size_t i = 0; i < l.size(); ++i) {
-      s.events.push_back(read_event(l.map(i), s.duration_s));
+      s.events.push_back(read_event(l.map(i)));
       reached(l.map(i), s.events.back().t_s);
       // Releasing the brakes is a control input as well: both brakes go to zero then.
       if (s.events.back().kind == EventKind::release_brakes) {

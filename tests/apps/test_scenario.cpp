@@ -111,8 +111,10 @@ TEST_CASE("bad scenarios fail before the first frame, naming file, line and key"
         "rudder, throttle, flaps_deg, brake_left, brake_right, brakes, pitch_trim)");
   CHECK(error_of("inputs:\n  - {t_s: 1, control: throttle, set: 1.5}\n") ==
         "s.yaml:14: inputs[0].set: must lie in [0, 1] (got 1.5)");
-  CHECK(error_of("inputs:\n  - {t_s: 99, control: throttle, set: 1}\n") ==
-        "s.yaml:14: inputs[0].t_s: must lie in [0, 30] (got 99)");
+  CHECK(error_of("inputs:\n  - {t_s: -1, control: throttle, set: 1}\n") ==
+        "s.yaml:14: inputs[0].t_s: must not be negative (got -1)");
+  CHECK(error_of("events:\n  - {t_s: .nan, event: pause}\n") ==
+        "s.yaml:14: events[0].t_s: must be a finite number");
   CHECK(error_of("events:\n  - {t_s: 1, event: explode}\n").find("unknown event 'explode'") !=
         std::string::npos);
   CHECK(error_of("expect:\n  - {column: alt_m}\n") ==
@@ -135,6 +137,9 @@ TEST_CASE("an input or event timed after the last frame is refused: it would nev
         "(duration_s 30 at 40 Hz): it would never take effect");
   CHECK(error_of("inputs:\n  - {t_s: 29.99, control: throttle, set: 1}\n") ==
         "s.yaml:14: inputs[0].t_s: at 29.99 s it comes after the last frame, at 29.975 s "
+        "(duration_s 30 at 40 Hz): it would never take effect");
+  CHECK(error_of("inputs:\n  - {t_s: 99, control: throttle, set: 1}\n") ==
+        "s.yaml:14: inputs[0].t_s: at 99 s it comes after the last frame, at 29.975 s "
         "(duration_s 30 at 40 Hz): it would never take effect");
   CHECK(error_of("events:\n  - {t_s: 29.975, event: pause}\n") == "no error");
   CHECK(error_of("inputs:\n  - {t_s: 0, control: throttle, set: 1}\n") == "no error");
