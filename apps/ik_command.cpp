@@ -212,21 +212,33 @@ int run_pose(const IkOptions& o, const pf::Geometry& g) {
              yes_no(f.well_conditioned));
   fmt::print("det J: {:.6g} m^3   condition number: {:.4g} (limit {:.4g})\n", det, kappa,
              g.max_condition_number);
+  // The requested pose's legs and servo angles; then the commanded pose (the request
+  // pulled back when it is not feasible) with what would be sent for it, in a table of its
+  // own so that no row mixes the two.
+  fmt::print("\n{:>3} {:>10}", "leg", "length_m");
+  if (rotary) fmt::print(" {:>10}", "servo_deg");
+  fmt::print("\n");
+  for (std::size_t i = 0; i < pf::kLegs; ++i) {
+    fmt::print("{:>3} {:>10.5f}", i, f.ik.leg_lengths_m[i]);
+    if (rotary) fmt::print(" {:>10.3f}", units::to_deg(f.ik.servo_angles_rad[i]));
+    fmt::print("\n");
+  }
+  fmt::print("\ncommanded pose{}: {}\n",
+             limited.limited ? " (pulled back: OUT OF RANGE)" : " (the requested one)",
+             text_offsets(offsets_of(g, limited.pose)));
+  if (!rotary && !limited.limited) return 0;
   fmt::print("\n{:>3} {:>10}", "leg", "length_m");
   if (rotary) fmt::print(" {:>10} {:>7} {:>8} {:>8}", "servo_deg", "channel", "pulse_us", "target");
   fmt::print("\n");
   for (std::size_t i = 0; i < pf::kLegs; ++i) {
-    fmt::print("{:>3} {:>10.5f}", i, f.ik.leg_lengths_m[i]);
+    fmt::print("{:>3} {:>10.5f}", i, limited_ik.leg_lengths_m[i]);
     if (rotary) {
-      const pf::ServoChannel& c = g.servos.channels[i];
-      fmt::print(" {:>10.3f} {:>7} {:>8.1f} {:>8}", units::to_deg(f.ik.servo_angles_rad[i]),
-                 c.channel, targets[i] / 4.0, targets[i]);
+      fmt::print(" {:>10.3f} {:>7} {:>8.1f} {:>8}", units::to_deg(limited_ik.servo_angles_rad[i]),
+                 g.servos.channels[i].channel, targets[i] / 4.0, targets[i]);
     }
     fmt::print("\n");
   }
-  fmt::print("\ncommanded pose{}: {}\n", limited.limited ? " (pulled back: OUT OF RANGE)" : "",
-             text_offsets(offsets_of(g, limited.pose)));
-  if (rotary) fmt::print("Maestro targets (quarter-us) are for the commanded pose.\n");
+  if (rotary) fmt::print("Maestro targets in quarter-microseconds.\n");
   return 0;
 }
 

@@ -169,6 +169,12 @@ aw_ik_test("JSON parses even where servo angles are not numbers"
 aw_ik_test("an unreachable pose is pulled back and flagged"
   "feasible: no.*commanded pose \\(pulled back: OUT OF RANGE\\): x \\+0\\.0[0-9]+ m"
   aeroworks ik --platform ${AW_MODEL} --pose 1 0 0 0 0 0)
+# Each row of the commanded table is one pose: channel 0's pulse is 1500 us plus 10 us a
+# degree of its own servo angle (the model's file), 36.643 deg at the pulled-back roll, not
+# the 61.7 deg the unreachable 30 deg roll asks for.
+aw_ik_test("the commanded pose's table pairs its own servo angles with the pulses sent"
+  "  0 +0\\.13264 +61\\.691\n.*commanded pose \\(pulled back: OUT OF RANGE\\).*\n  0 +0\\.12658 +36\\.643 +0 +1866\\.5 +7466\n"
+  aeroworks ik --platform ${AW_MODEL} --pose 0 0 0 30deg 0 0)
 aw_ik_test("a unit the angle does not take is refused"
   "'10furlong': unknown unit 'furlong' \\(accepted: deg, rad\\)"
   aeroworks ik --platform data/platform/full-size.yaml --pose 0 0 0 10furlong 0 0)
