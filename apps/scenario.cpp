@@ -128,6 +128,7 @@ InitialCondition read_initial(const YamlMap& m) {
   if (m.has("airspeed_mps")) ic.airspeed_mps = m.in_range("airspeed_mps", 0.0, 1000.0);
   if (m.has("body_rates_dps")) ic.body_rates_dps = bounded("body_rates_dps", 1000.0, "deg/s");
   const auto trim = m.get_or<std::string>("trim", "none");
+  if (m.has("trim")) ic.trim_line = m.line_of("trim");
   if (trim == "none") {
     ic.trim = InitialTrim::none;
   } else if (trim == "level") {

@@ -81,6 +81,7 @@ struct InitialCondition {
   std::optional<double> airspeed_mps;
   std::array<double, 3> body_rates_dps{0.0, 0.0, 0.0};
   InitialTrim trim = InitialTrim::none;
+  int trim_line = 0;  // where trim was written, for a trim that fails once the aircraft exists
   // trim: level only: the flight-path angle to trim on, positive climbing (an approach
   // on a 3 deg glide path is -3).
   double flight_path_deg = 0.0;

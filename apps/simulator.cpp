@@ -228,7 +228,8 @@ void Simulator::start_aircraft() {
     }
     trimmed = ac::trim(setup_.aircraft, t);
     if (!trimmed->converged) {
-      throw std::runtime_error(sc.file + ": initial trim failed: " + trimmed->message);
+      detail::throw_at(sc.file, in.trim_line, "initial.trim",
+                       "the aircraft cannot be trimmed so: " + trimmed->message);
     }
     // The trim's controls become the scenario's base controls; flaps and brakes stay.
     aircraft::ControlInputs u = trimmed->controls;

@@ -388,6 +388,26 @@ TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
         std::string::npos);
 }
 
+TEST_CASE("an initial trim the aircraft cannot fly fails before the first frame at its key") {
+  // A 30 deg climb at 50 m/s asks the 600 kg SportStar for 147 kW to climb alone (its
+  // weight times the 25 m/s it rises), twice its engine's 73.5 kW before any drag.
+  const auto dir = out_dir("trim-start");
+  const auto steep = scenario_copy("cruise.yaml", dir / "steep.yaml", [](std::string& text) {
+    replace_once(text, "  trim: level\n", "  trim: level\n  flight_path_deg: 30\n");
+  });
+  const auto err = dir / "steep.err";
+  const int rc = run_aeroworks(steep.string() + " --fast --out " + (dir / "out").string() + " 2>" +
+                               err.string());
+  CHECK(rc == 1);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  CHECK_MESSAGE(
+      text.find(steep.string() + ":15: initial.trim: the aircraft cannot be trimmed so: ") !=
+          std::string::npos,
+      text);
+  CHECK_FALSE(std::filesystem::exists(dir / "out" / "log.csv"));
+}
+
 TEST_CASE("a start with the gear pressed deep into the runway fails before the first frame") {
   // The take-off without its ground trim, from a given CG height over the runway at 237 m:
   // the SportStar's nose and main wheels are 1.05 m below its CG at zero pitch.
