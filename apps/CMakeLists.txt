@@ -2,7 +2,7 @@
 # the user. aeroworks_app holds the pieces the subcommands share, so tests can link them.
 aw_add_library(app
   SOURCES
-    scenario.cpp frame_pacer.cpp csv_log.cpp plots.cpp signals.cpp status_line.cpp
+    scenario.cpp frame_pacer.cpp csv_log.cpp plots.cpp signals.cpp status_line.cpp out_folder.cpp
     motion_supervisor.cpp simulator.cpp run_log.cpp dds_publish.cpp input_sources.cpp
     realtime.cpp monitor_line.cpp
   DEPS aeroworks::aircraft aeroworks::cueing aeroworks::platform aeroworks::comms

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <string>
 
 namespace aw::apps {
@@ -22,6 +23,11 @@ inline CLI::Validator finite_range(double lo, double hi) {
       },
       "NUMBER in " + range);
 }
+
+// The folder of --out: made if missing, and tried for writing, before any work is done. A
+// file in its place, a folder that cannot be made or one that cannot be written in is a
+// usage error of --out (exit status 105), with the system's reason.
+void prepare_out_folder(const std::filesystem::path& dir);  // out_folder.cpp
 
 void register_run_command(CLI::App& app, int& exit_code);   // run_command.cpp
 void register_trim_command(CLI::App& app, int& exit_code);  // trim_command.cpp

@@ -260,7 +260,7 @@ int run(const RunOptions& o) {
   const std::filesystem::path out_dir =
       o.out_dir.empty() ? std::filesystem::path("out") / std::filesystem::path(o.scenario).stem()
                         : std::filesystem::path(o.out_dir);
-  std::filesystem::create_directories(out_dir);
+  prepare_out_folder(out_dir);
 
   // Everything that can be wrong in the files fails here, before the first frame.
   Simulator sim(load_run_setup(scenario));

@@ -222,6 +222,12 @@ aw_run_option_test("refuses an input timeout in a unit of another dimension"
 aw_run_option_test("refuses an input timeout of zero"
   "--input-timeout: must be between 0 and 600 s" --input-timeout 0)
 
+# An --out that names a file is a usage error (105), with the file named, as trim's is.
+add_test(NAME "apps: run refuses an --out that names a file"
+  COMMAND sh -c "$<TARGET_FILE:aeroworks> run data/scenarios/cruise.yaml --duration 1 --fast --out README.md 2>&1 || echo exit=$?")
+set_tests_properties("apps: run refuses an --out that names a file" PROPERTIES
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "--out: 'README.md' is not a folder.*exit=105" LABELS apps)
+
 # aeroworks run end to end, on the real executable.
 aw_add_test_suite(apps_run
   SOURCES test_run.cpp test_manoeuvres.cpp
