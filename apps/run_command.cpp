@@ -101,9 +101,10 @@ ComState com_of(const comms::SerialPort* port, bool stalled) {
   return ComState::off;
 }
 
-StatusView status_of(const FrameOutput& f, ComState com) {
+StatusView status_of(const FrameOutput& f, ComState com, bool aircraft_flies) {
   StatusView v;
   v.t_s = f.t_s;
+  v.aircraft_flies = aircraft_flies;
   v.alt_m = f.aircraft.position.alt_m;
   v.airspeed_mps = f.aircraft.airspeed_mps;
   v.roll_deg = units::to_deg(f.aircraft.euler.roll_rad);
@@ -403,6 +404,7 @@ int run(const RunOptions& o) {
   ArbiterState arbiter;
   MotionHoldState motion_hold;
   InputSource source = dds_motion ? InputSource::dds_motion : InputSource::script;
+  bool motion_heard = false;  // a MotionInput sample has come (--source dds-motion)
   LinkHealth health = LinkHealth::live;
   bool dds_pause_level = false;
   nlohmann::json input_events = nlohmann::json::array();
@@ -480,6 +482,9 @@ int run(const RunOptions& o) {
         dds_motion->update(now_s);
         std::optional<ExternalCue> sample;
         if (dds_motion->last()) sample = cue_from(*dds_motion->last());
+        // The outside simulator's first sample takes the platform over from rest at neutral.
+        if (sample && !motion_heard) note(t, "motion from the DDS MotionInput: it drives");
+        motion_heard = motion_heard || sample.has_value();
         const MotionDecision m = hold_motion(timeouts, motion_hold, sample, dds_motion->live(), dt);
         external = m.cue;
         health = m.health;
@@ -655,9 +660,10 @@ int run(const RunOptions& o) {
     if (!o.quiet && f.t_s >= next_status) {
       next_status = f.t_s + (o.fast ? 1.0 : 0.25);
       std::string line =
-          o.fast ? format_progress(std::min(f.t_s, sc.duration_s), sc.duration_s) +
-                       (parking ? "  parking" : "")
-                 : format_status(status_of(f, com_of(port.get(), stall_said)), terminal);
+          o.fast
+              ? format_progress(std::min(f.t_s, sc.duration_s), sc.duration_s) +
+                    (parking ? "  parking" : "")
+              : format_status(status_of(f, com_of(port.get(), stall_said), !dds_motion), terminal);
       if (health != LinkHealth::live) {
         line += fmt::format("  INPUT {}: {}", health == LinkHealth::holding ? "HOLD" : "LOST",
                             to_string(source));

@@ -34,12 +34,16 @@ std::string format_status(const StatusView& v, bool colour) {
                                                      : v.com == ComState::disconnected ? "down"
                                                      : v.com == ComState::reconnecting ? "wait"
                                                                                        : "off ");
+  // The aircraft's part, or as wide a note that an outside simulator moves the platform.
+  const std::string aircraft =
+      v.aircraft_flies
+          ? fmt::format("alt {:7.1f} m  TAS {:5.1f} m/s  att {:+6.1f} {:+5.1f} {:5.1f} deg  ",
+                        v.alt_m, v.airspeed_mps, v.roll_deg, v.pitch_deg, v.heading_deg)
+          : fmt::format("{:<58}", "motion from the DDS MotionInput");
   std::string line = fmt::format(
-      "t {:7.2f} s  alt {:7.1f} m  TAS {:5.1f} m/s  att {:+6.1f} {:+5.1f} {:5.1f} deg  "
-      "plat {:+.3f} {:+.3f} {:+.3f} m {:+5.1f} {:+5.1f} {:+5.1f} deg  {} {} {}",
-      v.t_s, v.alt_m, v.airspeed_mps, v.roll_deg, v.pitch_deg, v.heading_deg, v.plat_x_m,
-      v.plat_y_m, v.plat_z_m, v.plat_roll_deg, v.plat_pitch_deg, v.plat_yaw_deg, com,
-      badge("OUT OF RANGE", "97;41", v.out_of_range, colour),
+      "t {:7.2f} s  {}plat {:+.3f} {:+.3f} {:+.3f} m {:+5.1f} {:+5.1f} {:+5.1f} deg  {} {} {}",
+      v.t_s, aircraft, v.plat_x_m, v.plat_y_m, v.plat_z_m, v.plat_roll_deg, v.plat_pitch_deg,
+      v.plat_yaw_deg, com, badge("OUT OF RANGE", "97;41", v.out_of_range, colour),
       v.parking  ? badge("PARKING", "30;43", true, colour)
       : v.parked ? badge("PARKED", "30;43", true, colour)
                  : badge("PAUSE", "30;43", v.paused, colour));

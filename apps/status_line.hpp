@@ -13,6 +13,9 @@ enum class ComState { connected, stalled, disconnected, reconnecting, off };
 
 struct StatusView {
   double t_s = 0.0;
+  // Whether the built-in aircraft flies; with an outside simulator's motion (--source
+  // dds-motion) the line names that source instead of the idle aircraft's state.
+  bool aircraft_flies = true;
   double alt_m = 0.0;
   double airspeed_mps = 0.0;
   double roll_deg = 0.0;

@@ -299,6 +299,16 @@ TEST_CASE("--source dds-motion: a surge specific force gives the washout's surge
   REQUIRE(washed.back() > gone.front() + 2.5);
   check_neutral(log, gone.front() + 2.1, washed.back());
   CHECK(summary(dir)["inputs"]["dds_motion"]["accepted"].get<long>() > 40);
+  // The outside simulator's first sample, when it took the platform over, is an event as
+  // every change of source is: said once, at about when the cue came on.
+  int taken_over = 0;
+  const auto events = summary(dir)["inputs"]["events"];
+  for (const auto& e : events) {
+    if (e["event"] != "motion from the DDS MotionInput: it drives") continue;
+    ++taken_over;
+    CHECK(std::abs(e["t_s"].get<double>() - t_on) < 0.1);
+  }
+  CHECK(taken_over == 1);
 }
 
 TEST_CASE("out-of-range ControlInput samples are rejected, counted and never fly the aircraft") {

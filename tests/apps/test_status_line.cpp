@@ -37,6 +37,21 @@ TEST_CASE("indicators show the state they stand for") {
   CHECK(format_status(v, true).find("\x1b[30;43m COM ") != std::string::npos);
 }
 
+TEST_CASE("with an outside simulator's motion the line names it, not the idle aircraft") {
+  StatusView v;
+  v.alt_m = 1000.0;
+  v.airspeed_mps = 50.0;
+  const std::string flying = format_status(v, false);
+  v.aircraft_flies = false;
+  const std::string outside = format_status(v, false);
+  CHECK(flying.find("alt  1000.0 m") != std::string::npos);
+  CHECK(outside.find("alt ") == std::string::npos);
+  CHECK(outside.find("TAS") == std::string::npos);
+  CHECK(outside.find("motion from the DDS MotionInput") != std::string::npos);
+  // The platform's part stays in its column.
+  CHECK(outside.find("plat ") == flying.find("plat "));
+}
+
 TEST_CASE("progress bar fills in proportion and clamps") {
   CHECK(format_progress(30.0, 60.0, 10) == "[#####.....]  50% 30.0/60.0 s");
   CHECK(format_progress(90.0, 60.0, 4) == "[####] 100% 90.0/60.0 s");
