@@ -54,7 +54,10 @@ std::string monitor_line(const std::optional<AeroWorks_AircraftState>& aircraft,
   }
   if (platform) {
     const auto& v = *platform;
-    out += fmt::format(" | pose {} {} {} m {} {} {} deg", fixed(v.position_w_m[0], 6, 3),
+    // PlatformState's pose as it is published: in the base frame W, z down (the desktop
+    // model's neutral is at z -0.107 m), where the run's own line and log give the
+    // displacement from neutral. The label says which.
+    out += fmt::format(" | pose W {} {} {} m {} {} {} deg", fixed(v.position_w_m[0], 6, 3),
                        fixed(v.position_w_m[1], 6, 3), fixed(v.position_w_m[2], 6, 3),
                        degrees(v.attitude_w_rad[0], 5), degrees(v.attitude_w_rad[1], 5),
                        degrees(v.attitude_w_rad[2], 5));

@@ -79,7 +79,7 @@ TEST_CASE("a hostile sample gives one bounded line of printable characters") {
   const std::string line = monitor_line(a, p, s, true);
   CHECK(line ==
         "t     12.50 s  alt     --- m  TAS   --- m/s  roll    --- pitch   --- hdg  28.6 deg"
-        " | pose  0.010    ---    --- m   0.0   ---   --- deg | COM FAULT: "
+        " | pose W  0.010    ---    --- m   0.0   ---   --- deg | COM FAULT: "
         "?]0;owned???rm -rf?[2J?");
   CHECK(only_printable_ascii(line));
 }
