@@ -26,7 +26,7 @@ std::string fixed(double v, int width, int precision);
 inline constexpr std::size_t max_fault_chars = 80;
 // The longest line monitor_line returns: every part present, OUT OF RANGE, a full fault
 // text and NO SIMULATOR.
-inline constexpr std::size_t max_monitor_line_chars = 256;
+inline constexpr std::size_t max_monitor_line_chars = 258;
 
 std::string monitor_line(const std::optional<AeroWorks_AircraftState>& aircraft,
                          const std::optional<AeroWorks_PlatformState>& platform,

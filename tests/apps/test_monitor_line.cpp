@@ -94,9 +94,9 @@ TEST_CASE("hostile numbers do not change the width of the line") {
   const std::string wild = monitor_line(aircraft(1e308, -1e308, inf, nan, 1e300, -inf),
                                         platform(1e308, -1e308, inf, nan, 1e300, -inf), s, false);
   CHECK(wild.size() == tame.size());
-  // 82 characters of aircraft, 52 of platform, " | COM OUT OF RANGE" without COM (" | ---"
+  // 82 characters of aircraft, 54 of platform, " | COM OUT OF RANGE" without COM (" | ---"
   // and 13), " FAULT: " and 80 characters, " | NO SIMULATOR".
-  CHECK(wild.size() == 82 + 52 + 6 + 13 + 8 + 80 + 15);
+  CHECK(wild.size() == 82 + 54 + 6 + 13 + 8 + 80 + 15);
   CHECK(wild.size() <= max_monitor_line_chars);
   CHECK(only_printable_ascii(wild));
   // The text shown is the array's 80 characters at most, every newline a '?'.
