@@ -1,6 +1,7 @@
-# A full-size six-actuator motion base of the commercial 6DOF kind, sized for about
-# +/-0.25 m surge and sway, +/-0.18 m heave, +/-21 deg roll and pitch and +/-22 deg yaw
-# (check with `aeroworks ik --platform data/platform/full-size.yaml --workspace`).
+# A full-size six-actuator motion base of the commercial 6DOF kind. Its single-axis
+# excursions from neutral: surge -0.24/+0.28 m, sway +/-0.24 m, heave -0.20/+0.22 m, roll
+# +/-20.9 deg, pitch -21.1/+26.5 deg, yaw +/-25.1 deg (as printed by
+# `aeroworks ik --platform data/platform/full-size.yaml --workspace`).
 # Lengths in metres, angles in degrees, in the platform world frame W (origin at the base
 # centre, x forward, y right, z down; headings from +x towards +y). Leg i joins base joint
 # i to upper joint i.
