@@ -46,10 +46,13 @@ Mode mode_of(Complex lambda, std::string name) {
   m.imag = std::abs(lambda.imag());
   m.wn_rad_s = std::abs(lambda);
   m.zeta = m.wn_rad_s > 0.0 ? -m.real / m.wn_rad_s : 0.0;
-  m.period_s = m.imag > 0.0 ? 2.0 * std::numbers::pi / m.imag : 0.0;
-  m.time_constant_s = m.real != 0.0 ? 1.0 / std::abs(m.real) : 0.0;
-  m.time_to_double_s = m.real > 0.0 ? std::numbers::ln2 / m.real : 0.0;
-  m.time_to_half_s = m.real < 0.0 ? std::numbers::ln2 / -m.real : 0.0;
+  if (m.imag > 0.0) m.period_s = 2.0 * std::numbers::pi / m.imag;
+  // A divergent mode has no time constant to settle with: it has a time to double.
+  if (m.real < 0.0) {
+    m.time_constant_s = -1.0 / m.real;
+    m.time_to_half_s = std::numbers::ln2 / -m.real;
+  }
+  if (m.real > 0.0) m.time_to_double_s = std::numbers::ln2 / m.real;
   return m;
 }
 

@@ -3,8 +3,11 @@
 // classical aircraft modes (Stevens & Lewis 4.4; Etkin & Reid 6.2 and 6.6).
 //
 // A mode with eigenvalue lambda = sigma + i omega has natural frequency wn = |lambda|,
-// damping ratio zeta = -sigma / wn, period 2 pi / omega (oscillatory modes), time constant
-// 1 / |sigma| (real modes, stable), and time to double ln 2 / sigma when sigma > 0.
+// damping ratio zeta = -sigma / wn (a real root: 1 stable, -1 divergent, as MATLAB's damp
+// gives), period 2 pi / omega (oscillatory modes), time constant -1 / sigma and time to half
+// ln 2 / -sigma when sigma < 0 (of the envelope, when oscillatory), and time to double
+// ln 2 / sigma when sigma > 0. A quantity a mode does not have is NaN, not 0: a zero would
+// read as an instant oscillation or an instant divergence.
 //
 // Reduction to the rigid body's slow subspace (singular perturbation, Kokotovic, Khalil &
 // O'Reilly ch. 2; the exact form of the quasi-steady approximation): for
@@ -20,10 +23,14 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace aw::aircraft {
+
+// What a mode lacks (a real mode's period, a stable mode's time to double).
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 struct Mode {
   std::string name;  // short period, phugoid, Dutch roll, roll subsidence, spiral, ...
@@ -31,10 +38,10 @@ struct Mode {
   double imag = 0.0;  // >= 0: one entry per complex pair
   double wn_rad_s = 0.0;
   double zeta = 0.0;
-  double period_s = 0.0;          // 0 for real modes
-  double time_constant_s = 0.0;   // 1/|sigma|; for unstable modes the e-folding time
-  double time_to_double_s = 0.0;  // ln 2 / sigma for sigma > 0, else 0
-  double time_to_half_s = 0.0;    // ln 2 / -sigma for sigma < 0, else 0
+  double period_s = kNoValue;          // 2 pi / omega; NaN for real modes
+  double time_constant_s = kNoValue;   // -1 / sigma for sigma < 0, else NaN
+  double time_to_double_s = kNoValue;  // ln 2 / sigma for sigma > 0, else NaN
+  double time_to_half_s = kNoValue;    // ln 2 / -sigma for sigma < 0, else NaN
 };
 
 // The mode quantities of one eigenvalue (named by the caller).

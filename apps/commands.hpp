@@ -24,6 +24,16 @@ inline CLI::Validator finite_range(double lo, double hi) {
       "NUMBER in " + range);
 }
 
+// A file or folder name that must not be empty: an empty argument (an unset variable in a
+// script) would otherwise fall back to a default or do nothing, without a word.
+inline CLI::Validator non_empty_name(const std::string& what) {
+  return CLI::Validator(
+      [what](const std::string& name) {
+        return name.empty() ? "needs " + what + ", not an empty one" : std::string();
+      },
+      "NAME");
+}
+
 // The folder of --out: made if missing, and tried for writing, before any work is done. A
 // file in its place, a folder that cannot be made or one that cannot be written in is a
 // usage error of --out (exit status 105), with the system's reason.

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/commands.hpp"
 #include "common/units.hpp"
 #include "platform/feasibility.hpp"
 #include "platform/geometry.hpp"
@@ -318,12 +319,7 @@ void register_ik_command(CLI::App& app, int& exit_code) {
   ik->add_option("--format", options->format, "output format")
       ->check(CLI::IsMember({"table", "json"}));
   ik->add_option("--draw", options->draw_file, "write an SVG drawing (top and side view)")
-      ->check(CLI::Validator(
-          [](const std::string& path) {
-            return path.empty() ? std::string("needs a file name, not an empty one")
-                                : std::string();
-          },
-          "FILE"))
+      ->check(non_empty_name("a file name"))
       ->needs(pose);
   ik->add_option("--grid", options->grid, "grid points per axis of the workspace sweeps")
       ->check(CLI::Range(2, 200))

@@ -198,7 +198,8 @@ void register_monitor_command(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--record", options->record_csv,
                   "record every sample of every topic to this CSV file "
-                  "(columns receive_time_s,source_unix_time_s,topic,field,value)");
+                  "(columns receive_time_s,source_unix_time_s,topic,field,value)")
+      ->check(non_empty_name("a file name"));
   cmd->add_option("--count", options->count, "stop after this many lines")
       ->check(CLI::Validator(
           [](std::string& text) {
@@ -217,11 +218,15 @@ void register_monitor_command(CLI::App& app, int& exit_code) {
                   "stop after this long (seconds, or with a suffix: 500ms, 2min)");
   cmd->add_option("--rate", options->line_rate_hz, "lines per second")
       ->check(finite_range(0.1, 100.0));
-  cmd->add_option("--secure-dir", options->secure_dir,
-                  "join the secured domain with the certificates of scripts/make-dds-security "
-                  "in this directory");
+  CLI::Option* secure_dir = cmd->add_option("--secure-dir", options->secure_dir,
+                                            "join the secured domain with the certificates of "
+                                            "scripts/make-dds-security in this directory")
+                                ->check(non_empty_name("a folder name"));
+  // Without --secure-dir an identity would be taken and ignored.
   cmd->add_option("--identity", options->identity, "identity in --secure-dir")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(non_empty_name("an identity"))
+      ->needs(secure_dir);
   cmd->callback([options, &exit_code] {
     if (!options->duration_text.empty()) {
       try {

@@ -880,7 +880,8 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 99))
       ->capture_default_str();
   cmd->add_option("--out", o->out_dir,
-                  "Folder for log.csv, summary.json and plots (default out/SCENARIO)");
+                  "Folder for log.csv, summary.json and plots (default out/SCENARIO)")
+      ->check(non_empty_name("a folder name"));
   cmd->add_option("--serial", o->serial, "Serial device of the Pololu Maestro (e.g. /dev/ttyACM0)")
       ->check([](const std::string& device) {
         return device.empty() ? std::string("an empty device name (an unset variable?)")

@@ -7,6 +7,7 @@
 #include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -58,26 +59,6 @@ double quantity(const std::string& option, const std::string& text, Dimension d)
   }
 }
 
-// The range a trim variable may take, from the command line or a sweep: beyond any
-// aircraft's flight envelope, and within the atmosphere's table.
-struct VariableRange {
-  double lo, hi;
-  const char* unit;
-};
-VariableRange range_of(const std::string& variable) {
-  if (variable == "altitude") return {-500.0, 30000.0, "m"};
-  if (variable == "gamma") return {-90.0 * units::deg, 90.0 * units::deg, "rad"};
-  return {0.0, 1000.0, "m/s"};
-}
-double checked(const std::string& option, const std::string& variable, double v) {
-  const VariableRange r = range_of(variable);
-  if (!(v >= r.lo && v <= r.hi)) {
-    throw CLI::ValidationError(option, fmt::format("{} {} {} is outside [{}, {}] {}", variable, v,
-                                                   r.unit, r.lo, r.hi, r.unit));
-  }
-  return v;
-}
-
 // A value of an option within [lo, hi], shown in the option's display unit (to_si each).
 double within(const std::string& option, const char* what, double v, double lo, double hi,
               double to_si, const char* unit) {
@@ -86,6 +67,24 @@ double within(const std::string& option, const char* what, double v, double lo, 
                                                    v / to_si, unit, lo, hi, unit));
   }
   return v;
+}
+
+// The range a trim variable may take, from the command line or a sweep: beyond any
+// aircraft's flight envelope, and within the atmosphere's table. Given in the unit the
+// README and the other angles' refusals use (deg for gamma), to_si each.
+struct VariableRange {
+  double lo, hi;
+  double to_si;
+  const char* unit;
+};
+VariableRange range_of(const std::string& variable) {
+  if (variable == "altitude") return {-500.0, 30000.0, 1.0, "m"};
+  if (variable == "gamma") return {-90.0, 90.0, units::deg, "deg"};
+  return {0.0, 1000.0, 1.0, "m/s"};
+}
+double checked(const std::string& option, const std::string& variable, double v) {
+  const VariableRange r = range_of(variable);
+  return within(option, variable.c_str(), v, r.lo, r.hi, r.to_si, r.unit);
 }
 
 Sweep parse_sweep(const std::string& text) {
@@ -214,25 +213,6 @@ void refuse_conflicts(const TrimOptions& o, const std::optional<Sweep>& sweep) {
   }
 }
 
-// The folder a sweep writes to, made and tried before any point is trimmed.
-void prepare_out_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    throw CLI::ValidationError("--out", "'" + dir.string() + "' is not a folder");
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    throw CLI::ValidationError("--out",
-                               "cannot make the folder '" + dir.string() + "': " + ec.message());
-  }
-  const std::filesystem::path probe = dir / ".trim_sweep.probe";
-  const bool writable = std::ofstream(probe).good();
-  std::filesystem::remove(probe, ec);
-  if (!writable) {
-    throw CLI::ValidationError("--out", "cannot write in the folder '" + dir.string() + "'");
-  }
-}
-
 // The flap deflections the aircraft's data allow (an aircraft without flaps: only 0).
 void check_flaps(const aircraft::Aircraft& aircraft, double flaps_deg) {
   const std::string problem = aircraft::flap_setting_problem(aircraft, flaps_deg);
@@ -355,11 +335,17 @@ void print_table(const Point& p, const std::string& aircraft_name) {
   if (p.linear) {
     fmt::print("  {:<22} {:>10} {:>10} {:>9} {:>8} {:>9} {:>10}\n", "mode", "real", "imag",
                "wn rad/s", "zeta", "period s", "T/T2 s");
+    // A real mode has no period, a divergent one no time constant (it doubles instead), a
+    // neutral one neither: those are NaN, printed n/a.
+    const auto seconds = [](double s) {
+      return std::isfinite(s) ? fmt::format("{:.3f}", s) : std::string("n/a");
+    };
     for (const aircraft::Mode& m : p.linear->modes) {
-      const double t = m.real > 0.0 ? m.time_to_double_s : m.time_constant_s;
-      fmt::print("  {:<22} {:>10.4f} {:>10.4f} {:>9.4f} {:>8.4f} {:>9.3f} {:>10.3f}{}\n", m.name,
-                 m.real, m.imag, m.wn_rad_s, m.zeta, m.period_s, t,
-                 m.real > 0.0 ? " (doubles)" : "");
+      const bool doubles = std::isfinite(m.time_to_double_s);
+      fmt::print("  {:<22} {:>10.4f} {:>10.4f} {:>9.4f} {:>8.4f} {:>9} {:>10}{}\n", m.name, m.real,
+                 m.imag, m.wn_rad_s, m.zeta, seconds(m.period_s),
+                 seconds(doubles ? m.time_to_double_s : m.time_constant_s),
+                 doubles ? " (doubles)" : "");
     }
     for (const aircraft::Mode& m : p.linear->force_model_modes) {
       fmt::print("  {:<22} {:>10.4f} {:>10.4f} {:>9.4f}   (eliminated)\n", m.name, m.real, m.imag,
@@ -377,9 +363,29 @@ const std::vector<std::string> csv_columns{
     "rudder_deg",   "thrust_n",   "lift_n",        "drag_n",       "cl",
     "cd",           "cm_cg",      "residual_norm", "iterations",   "converged"};
 
+// A point that did not converge is no equilibrium: its row keeps what was asked (airspeed,
+// altitude, and gamma where the target fixes it), Newton's residual and iterations and
+// converged 0, and its other values are NaN, so that neither the sweep's plot nor a
+// spreadsheet draws Newton's last iterate as a trim (the table and JSON still give it).
 std::vector<double> csv_row(const Point& p) {
   const TrimResult& r = p.result;
   const auto deg = [](double rad) { return units::to_deg(rad); };
+  if (!r.converged) {
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    const bool gamma_given = !p.target.throttle && p.target.kind != TrimKind::ground;
+    std::vector<double> row(csv_columns.size(), none);
+    const auto set = [&](const std::string& column, double v) {
+      const auto at = std::find(csv_columns.begin(), csv_columns.end(), column);
+      row[static_cast<std::size_t>(at - csv_columns.begin())] = v;
+    };
+    set("airspeed_mps", p.target.airspeed_mps);
+    set("altitude_m", p.target.altitude_m);
+    set("gamma_deg", gamma_given ? deg(p.target.gamma_rad) : none);
+    set("residual_norm", r.residual_norm);
+    set("iterations", static_cast<double>(r.iterations));
+    set("converged", 0.0);
+    return row;
+  }
   return {p.target.airspeed_mps,
           p.target.altitude_m,
           deg(r.gamma_rad),
@@ -410,7 +416,7 @@ int run_trim(const TrimOptions& o) {
   const aircraft::Aircraft aircraft = aircraft::load_aircraft(o.aircraft_file, o.xcg);
   check_flaps(aircraft, o.flaps_deg);
   const std::filesystem::path dir = o.out_dir;
-  if (sweep) prepare_out_dir(dir);
+  if (sweep) prepare_out_folder(dir);  // made and tried before any point is trimmed
   std::vector<Point> points;
   const std::vector<double> values = sweep ? sweep->values : std::vector<double>{0.0};
   std::optional<TrimResult> previous;
@@ -440,21 +446,28 @@ int run_trim(const TrimOptions& o) {
 
   if (sweep) {
     const std::filesystem::path csv = dir / "trim_sweep.csv";
+    // Every point, as on stdout: one that did not converge has converged 0 and no values
+    // (csv_row), which gnuplot leaves undrawn while the axis still spans the whole sweep.
     {
       CsvLog log(csv, csv_columns);
-      for (const Point& p : points) {
-        if (p.result.converged) log.row(csv_row(p));
-      }
+      for (const Point& p : points) log.row(csv_row(p));
     }
     const std::string x_column = sweep->variable == "airspeed"   ? "airspeed_mps"
                                  : sweep->variable == "altitude" ? "altitude_m"
                                                                  : "gamma_deg";
+    // A gap at the end of a sweep looks like the end of the sweep: the axis says so.
+    const auto not_converged = std::count_if(points.begin(), points.end(),
+                                             [](const Point& p) { return !p.result.converged; });
+    const std::string x_label =
+        not_converged == 0 ? x_column
+                           : fmt::format("{} ({} of {} points did not converge and are not drawn)",
+                                         x_column, not_converged, points.size());
     const std::vector<PlotPanel> panels{{"Throttle", "-", {"throttle"}},
                                         {"Angle of attack", "deg", {"alpha_deg"}},
                                         {"Elevator", "deg", {"elevator_deg"}},
                                         {"Pitch attitude", "deg", {"theta_deg"}}};
     std::string error;
-    if (!draw_plots(csv, dir, "trim_sweep", panels, error, {x_column, x_column, "linespoints"})) {
+    if (!draw_plots(csv, dir, "trim_sweep", panels, error, {x_column, x_label, "linespoints"})) {
       fmt::print(stderr, "aeroworks trim: no plot: {}\n", error);
     } else if (o.format == "table") {
       fmt::print("sweep written to {} and plotted in {}/trim_sweep.png, .svg\n", csv.string(),
@@ -466,8 +479,14 @@ int run_trim(const TrimOptions& o) {
   for (const Point& p : points) {
     if (!p.result.converged) {
       ++failed;
-      fmt::print(stderr, "aeroworks trim: {:.4g} m/s, {:.0f} m: {}\n", p.target.airspeed_mps,
-                 p.target.altitude_m, p.result.message);
+      // The asked flight-path angle too, where the target fixes one: a gamma sweep's
+      // failures would otherwise read alike.
+      const bool gamma_given = !p.target.throttle && p.target.kind != TrimKind::ground;
+      fmt::print(stderr, "aeroworks trim: {:.4g} m/s, {:.0f} m{}: {}\n", p.target.airspeed_mps,
+                 p.target.altitude_m,
+                 gamma_given ? fmt::format(", gamma {:.4g} deg", units::to_deg(p.target.gamma_rad))
+                             : std::string(),
+                 p.result.message);
     }
   }
   return failed == 0 ? 0 : 1;

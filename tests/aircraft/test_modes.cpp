@@ -36,6 +36,33 @@ TEST_CASE("mode quantities of one eigenvalue") {
   CHECK(unstable.zeta == doctest::Approx(-1.0));
 }
 
+TEST_CASE("a mode has only the quantities it can have") {
+  // A real root does not oscillate: it has no period.
+  const Mode decaying = mode_of({-0.5, 0.0}, "roll subsidence");
+  CHECK(std::isnan(decaying.period_s));
+  CHECK(decaying.time_constant_s == doctest::Approx(2.0));
+  CHECK(std::isnan(decaying.time_to_double_s));
+  // A divergent root never settles: it doubles, with no time constant or time to half.
+  const Mode divergent = mode_of({0.1, 0.0}, "spiral");
+  CHECK(std::isnan(divergent.period_s));
+  CHECK(std::isnan(divergent.time_constant_s));
+  CHECK(std::isnan(divergent.time_to_half_s));
+  CHECK(divergent.time_to_double_s == doctest::Approx(std::log(2.0) / 0.1));
+  // A divergent oscillation has a period and a time to double, and no time constant.
+  const Mode growing = mode_of({0.2, 1.5}, "x");
+  CHECK(growing.period_s == doctest::Approx(2.0 * std::numbers::pi / 1.5));
+  CHECK(std::isnan(growing.time_constant_s));
+  CHECK(growing.time_to_double_s == doctest::Approx(std::log(2.0) / 0.2));
+  CHECK(growing.zeta < 0.0);
+  // An undamped oscillation neither decays nor grows.
+  const Mode neutral = mode_of({0.0, 2.0}, "x");
+  CHECK(neutral.period_s == doctest::Approx(std::numbers::pi));
+  CHECK(neutral.zeta == 0.0);
+  CHECK(std::isnan(neutral.time_constant_s));
+  CHECK(std::isnan(neutral.time_to_double_s));
+  CHECK(std::isnan(neutral.time_to_half_s));
+}
+
 TEST_CASE("the faster longitudinal pair is the short period, the slower the phugoid") {
   const auto modes = longitudinal_modes(with_eigenvalues({-0.02, 0.15}, {-2.1, 3.4}));
   REQUIRE(modes.size() == 2);

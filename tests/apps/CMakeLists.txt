@@ -34,6 +34,8 @@ foreach(case IN ITEMS
     # given, are refused by option before any point is trimmed (hence the ^).
     "a sideslip beyond the aerodynamic data|--airspeed 50 --altitude 1000 --sideslip 31deg|^--sideslip: sideslip 31 deg is outside \\[-30, 30\\] deg"
     "a turn rate beyond any sustained turn|--airspeed 50 --altitude 1000 --turn-rate 1e9|^--turn-rate: turn rate [0-9.e+]+ deg/s is outside \\[-60, 60\\] deg/s"
+    "a flight-path angle beyond the vertical|--airspeed 50 --altitude 1000 --gamma 91deg|^--gamma: gamma 91 deg is outside \\[-90, 90\\] deg"
+    "a swept flight-path angle beyond the vertical|--altitude 1000 --sweep gamma=-2:0:0.5|^--sweep: gamma -114\\.592 deg is outside \\[-90, 90\\] deg"
     "a latitude beyond the pole|--airspeed 50 --altitude 1000 --lat 91deg|^--lat: latitude 91 deg is outside \\[-90, 90\\] deg"
     "a longitude beyond the antimeridian|--airspeed 50 --altitude 1000 --lon -181deg|^--lon: longitude -181 deg is outside \\[-180, 180\\] deg"
     "flaps that are not a number|--airspeed 50 --altitude 1000 --flaps nan|^--flaps: Value nan not a number in"
@@ -81,6 +83,28 @@ foreach(case
   set_tests_properties("apps: monitor refuses ${what}" PROPERTIES
     PASS_REGULAR_EXPRESSION "${expected}.*exit=105" LABELS apps)
 endforeach()
+
+# Options that would be taken and do nothing: an identity without the secured domain, and
+# empty names (an unset variable in a script; through the shell, as an empty argument
+# does not survive a CMake list).
+add_test(NAME "apps: monitor refuses an identity without --secure-dir"
+  COMMAND sh -c "$<TARGET_FILE:aeroworks> monitor --duration 1 --identity cockpit 2>&1; echo exit=$?"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: monitor refuses an identity without --secure-dir" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^--identity requires --secure-dir.*exit=107" LABELS apps)
+foreach(option record secure-dir)
+  add_test(NAME "apps: monitor refuses an empty --${option}"
+    COMMAND sh -c "$<TARGET_FILE:aeroworks> monitor --duration 1 --${option} '' 2>&1; echo exit=$?"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("apps: monitor refuses an empty --${option}" PROPERTIES
+    PASS_REGULAR_EXPRESSION "^--${option}: needs a (file|folder) name, not an empty one.*exit=105"
+    LABELS apps)
+endforeach()
+add_test(NAME "apps: run refuses an empty --out"
+  COMMAND sh -c "$<TARGET_FILE:aeroworks> run data/scenarios/cruise.yaml --duration 1 --fast --out '' 2>&1; echo exit=$?"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: run refuses an empty --out" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^--out: needs a folder name, not an empty one.*exit=105" LABELS apps)
 
 add_test(NAME "apps: trim refuses flaps on an aircraft without flaps"
   COMMAND aeroworks trim --aircraft data/aircraft/f16.yaml --airspeed 150 --flaps 10
@@ -134,6 +158,37 @@ add_test(NAME "apps: trim shows the flap setting in its header"
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties("apps: trim shows the flap setting in its header" PROPERTIES
   PASS_REGULAR_EXPRESSION "straight trim at 50\\.00 m/s TAS, 1000 m, flaps 10 deg: converged\n" LABELS apps)
+
+# The F-16 at xcg 0.35 (relaxed static stability) has a divergent real root at 502 ft/s. A
+# mode has only the quantities it can have: a real one no period, a divergent one a time to
+# double and no time constant, a decaying one a time constant and no time to double; none
+# is given as 0 (JSON null, text n/a).
+add_test(NAME "apps: trim --modes gives a divergent real mode a time to double and no period in JSON"
+  COMMAND aeroworks trim --aircraft data/aircraft/f16.yaml --airspeed 502ft/s --modes --format json
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim --modes gives a divergent real mode a time to double and no period in JSON" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"imag\": 0\\.0,\n *\"name\": \"[^\"]*\",\n *\"period_s\": null,\n *\"real\": [0-9][^,]*,\n *\"time_constant_s\": null,\n *\"time_to_double_s\": [0-9]"
+  FAIL_REGULAR_EXPRESSION "\"(period_s|time_constant_s|time_to_double_s)\": 0\\.0,;\"imag\": 0\\.0,\n *\"name\": \"[^\"]*\",\n *\"period_s\": [0-9];\"real\": -[^,]*,\n *\"time_constant_s\": [^,]*,\n *\"time_to_double_s\": [0-9];\"real\": [0-9][^,]*,\n *\"time_constant_s\": [0-9]"
+  LABELS apps)
+add_test(NAME "apps: trim --modes prints n/a for what a mode does not have"
+  COMMAND aeroworks trim --aircraft data/aircraft/f16.yaml --airspeed 502ft/s --modes
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim --modes prints n/a for what a mode does not have" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\n  [a-zA-Z() ]+ +0\\.[0-9]+ +0\\.0000 +[0-9.]+ +-1\\.0000 +n/a +[0-9.]+ \\(doubles\\)\n"
+  FAIL_REGULAR_EXPRESSION "\\.[0-9][0-9][0-9][0-9] +0\\.000 ;\\.[0-9][0-9][0-9][0-9] +[^ ]+ +0\\.000( |\n)"
+  LABELS apps)
+
+# A sweep's file holds every point it trimmed, as stdout does. At idle the F-16 glides at
+# -6.2 deg at 150 m/s, so of gamma -0.3:0.3:0.1 rad the two steepest descents (-17.2 and
+# -11.5 deg) cannot be trimmed: they keep their gamma and have converged 0 and no values,
+# and the plot says that they are not drawn.
+add_test(NAME "apps: trim sweep writes the points that did not converge with converged 0"
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" trim --aircraft data/aircraft/f16.yaml --airspeed 150 --sweep gamma=-0.3:0.3:0.1 --out \"$1\" --format csv >/dev/null 2>&1; echo exit=$?; cat \"$1/trim_sweep.csv\" \"$1/trim_sweep.gp\""
+    $<TARGET_FILE:aeroworks> "${CMAKE_CURRENT_BINARY_DIR}/trim-sweep-gamma"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("apps: trim sweep writes the points that did not converge with converged 0" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^exit=1\nairspeed_mps,[^\n]*,converged\n150,0,-17\\.18[0-9]*,nan,[^\n]*,0\n150,0,-11\\.4[0-9]*,nan,[^\n]*,0\n150,0,-5\\.7[0-9]*,[0-9][^\n]*,1\n(150,0,[^\n]*,1\n)(150,0,[^\n]*,1\n)(150,0,[^\n]*,1\n)(150,0,[^\n]*,1\n)#.*set xlabel 'gamma_deg \\(2 of 7 points did not converge and are not drawn\\)'"
+  LABELS apps)
 
 # The README's trim examples, exactly as written there: each converges.
 set(AW_README_TRIMS
