@@ -62,6 +62,10 @@ constexpr long bdf_jacobian_steps = 1000;
 // take-off (vibrations.yaml) before those two: 10 Jacobians computed instead of 31.
 constexpr double jacobian_reuse_age_s = 1.0;
 
+// CVODE's own steps between Newton matrix setups (its MSBP), restored after a setup forced
+// for a fresh Jacobian (Simulation::refresh_jacobian).
+constexpr long bdf_setup_steps = 20;
+
 // IntegrationMethod::automatic: how far above the root-watch band (event_guard_m) the CG
 // must be before Adams takes over from BDF.
 constexpr double adams_clearance_m = 10.0;
@@ -136,6 +140,7 @@ struct Simulation::Callbacks {
     auto* sim = static_cast<Simulation*>(user);
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
     const std::span<double> j_data(SUNDenseMatrix_Data(jac), n * n);
+    sim->end_jacobian_refresh();
     const bool reuse = std::exchange(sim->reuse_jacobian_, false);
     if (reuse) {
       ++sim->jacobians_reused_;
@@ -262,6 +267,7 @@ CvodeMemory Simulation::make_integrator(bool adams) {
 
 void Simulation::use_method(bool adams) {
   if (adams == adams_ || other_cvode_.get() == nullptr) return;
+  end_jacobian_refresh();  // on the memory it was asked of, before it goes idle
   add_solver_counts(before_reinit_, solver_counts());
   std::swap(cvode_, other_cvode_);
   adams_ = adams;
@@ -351,7 +357,24 @@ IntegratorStats Simulation::solver_counts() const {
   return s;
 }
 
+void Simulation::refresh_jacobian() {
+  if (adams_ || refreshing_jacobian_) return;
+  // At the next step: a Newton matrix setup (msbp 1), and one with a fresh Jacobian (msbj
+  // 1). The Jacobian callback puts both back.
+  check(CVodeSetJacEvalFrequency(cvode_.get(), 1), "CVodeSetJacEvalFrequency");
+  check(CVodeSetLSetupFrequency(cvode_.get(), 1), "CVodeSetLSetupFrequency");
+  refreshing_jacobian_ = true;
+  ++jacobians_refreshed_;
+}
+
+void Simulation::end_jacobian_refresh() {
+  if (!std::exchange(refreshing_jacobian_, false)) return;
+  check(CVodeSetJacEvalFrequency(cvode_.get(), bdf_jacobian_steps), "CVodeSetJacEvalFrequency");
+  check(CVodeSetLSetupFrequency(cvode_.get(), bdf_setup_steps), "CVodeSetLSetupFrequency");
+}
+
 void Simulation::restart() {
+  end_jacobian_refresh();  // a restart takes a Jacobian at its first step anyway
   add_solver_counts(before_reinit_, solver_counts());
   check(CVodeReInit(cvode_.get(), t_, y_.get()), "CVodeReInit");
   offer_kept_jacobian();
@@ -425,13 +448,24 @@ bool Simulation::integrate_to(double t_s) {
       impacted_ = true;
       return false;
     }
-    // A force-model event: the right-hand side changes character here. Where a root
-    // rises (a wheel leaves the ground) the kept Jacobian still has the lost stiffness:
-    // not to be kept (see jacobian_reuse_age_s).
+    // A force-model event. Where a root falls (a wheel touches down) the right-hand side
+    // jumps: the tyre's damper force starts at c v, not at 0; the integrator restarts.
+    // Where one rises (a wheel leaves the ground) nothing jumps: the damper took the
+    // tyre's force to zero before the contact point left the runway (c v < 0 as it
+    // rises), so the force is zero on both sides, and BDF goes on with its history. But
+    // its Jacobian, and the kept one, still hold the lost stiffness (see
+    // jacobian_reuse_age_s): the kept one is dropped and the next step takes a fresh one.
+    bool touchdown = false;
     for (std::size_t i = 1; i < roots_found_.size(); ++i) {
       if (roots_found_[i] > 0) jacobian_.clear();
+      if (roots_found_[i] < 0) touchdown = true;
     }
-    restart();
+    if (touchdown) {
+      restart();
+    } else {
+      refresh_jacobian();
+      roots_at_end_valid_ = false;
+    }
   }
   t_ = t_s;
   return true;
@@ -575,6 +609,7 @@ IntegratorStats Simulation::stats() const {
   s.reinits = reinits_;
   s.root_returns = root_returns_;
   s.jacobians_reused = jacobians_reused_;
+  s.jacobian_refreshes = jacobians_refreshed_;
   // CVODE counts every call of the Jacobian function, the kept ones among them.
   s.jacobian_evaluations -= jacobians_reused_;
   return s;

@@ -38,7 +38,9 @@
 //    (CVodeSetStopTime), and only the first frame of a change restarts. Relative errors
 //    without the restarts: 2e-15 in velocity, 4.0e-8 in position; with them 2e-15 and
 //    3.8e-8.
-// A root of a force model's event function (e.g. a wheel touching) restarts it too.
+// A root of a force model's event function where the force jumps (a wheel touching down)
+// restarts it too; one where it does not (the wheel leaving the ground, its force already
+// zero) takes a fresh BDF Jacobian at the next step instead.
 //
 // Under ControlHold::linear (what the simulator uses) the inputs instead move linearly
 // over each frame from the last frame's values to the new ones, so they are continuous
@@ -103,6 +105,7 @@ struct IntegratorStats {
   long rhs_evaluations = 0;       // excluding those of difference-quotient Jacobians
   long jacobian_evaluations = 0;  // difference-quotient Jacobians computed (BDF)
   long jacobians_reused = 0;      // restarts that began with the last Jacobian (BDF)
+  long jacobian_refreshes = 0;    // fresh Jacobians asked for without a restart (lift-offs)
   long linear_solver_setups = 0;  // Newton matrix factorisations (BDF)
   long error_test_failures = 0;
   long reinits = 0;  // restarts at control changes, turbulence updates and events
@@ -170,6 +173,10 @@ class Simulation {
  private:
   // Restarts the integrator at t_ from the current state (CVodeReInit).
   void restart();
+  // BDF: a fresh Jacobian at the next step, without a restart (a wheel's lift-off); and the
+  // end of that request, once the Jacobian is taken, at a restart or at a switch of method.
+  void refresh_jacobian();
+  void end_jacobian_refresh();
   // Whether the Jacobian CVODE asks for first after a restart may be the kept one.
   void offer_kept_jacobian();
   // A CVODE memory for Adams (fixed point) or BDF (dense Newton), with its solvers.
@@ -229,7 +236,9 @@ class Simulation {
   double jacobian_t_s_ = 0.0;
   // The brake commands (left, right) the last Jacobian was taken with (brakes_released).
   std::array<double, 2> jacobian_brakes_{};
-  bool reuse_jacobian_ = false;  // the next Jacobian CVODE asks for is the kept one
+  bool reuse_jacobian_ = false;       // the next Jacobian CVODE asks for is the kept one
+  bool refreshing_jacobian_ = false;  // refresh_jacobian's frequencies are set
+  long jacobians_refreshed_ = 0;
   long jacobians_reused_ = 0;
 
   // Declared so that CVODE's memory is freed first and the context last.

@@ -739,6 +739,7 @@ int run(const RunOptions& o) {
                      {"rhs_evaluations", stats.rhs_evaluations},
                      {"jacobian_evaluations", stats.jacobian_evaluations},
                      {"jacobians_reused", stats.jacobians_reused},
+                     {"jacobian_refreshes", stats.jacobian_refreshes},
                      {"restarts", stats.reinits},
                      {"method_switches", stats.method_switches}};
   s["timing"] = {{"compute", timing_json(summarize(compute_s))},

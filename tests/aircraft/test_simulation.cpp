@@ -721,6 +721,111 @@ TEST_CASE("BDF follows a brake's release: no Jacobian of the braked tyre outlive
   }
 }
 
+namespace {
+
+// A level body dropped onto a one-sided spring-damper, as a tyre is: the ground pushes
+// with N = max(0, k d + c d') while the compression d = h0 - h is positive, and never
+// pulls. It touches down (the force jumps to c d'), the damper takes the force to zero
+// before the contact point leaves the ground, and it flies again: a few bounces, each
+// lower. y'' = -g + N / m is solved by a fine RK4 of its own.
+struct Bouncer {
+  static constexpr double k = 1e5;
+  static constexpr double c = 2000.0;
+  static constexpr double m = 600.0;
+  static constexpr double h0 = 1.0;    // the contact's height above the ground at first touch
+  static constexpr double drop = 0.5;  // dropped from this high above it, at rest
+  static constexpr double g = 9.80665;
+
+  static double normal(double h, double v) {
+    return h < h0 ? std::max(0.0, k * (h0 - h) - c * v) : 0.0;
+  }
+
+  class Force : public ForceModel {
+   public:
+    Wrench evaluate(const FlightCondition& f, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      Wrench w;
+      const double up = normal(f.height_agl_m, -f.v_ned_mps.z());
+      w.force_b_n = f.r_nb.transpose() * Eigen::Vector3d(0.0, 0.0, -up);
+      return w;
+    }
+    std::size_t root_count() const override { return 1; }
+    void roots(const FlightCondition& f, std::span<const double>,
+               std::span<double> g) const override {
+      g[0] = f.height_agl_m - h0;
+    }
+  };
+
+  static Simulation simulation() {
+    AircraftParams p = body(EarthModel::flat, asymmetric);
+    p.mass.mass_kg = m;
+    p.integrator.method = IntegrationMethod::bdf;
+    p.integrator.rtol = 1e-5;  // the SportStar's tolerances
+    p.integrator.atol = 1e-4;
+    return Simulation(p, std::make_shared<Force>(), at_height(h0 + drop));
+  }
+
+  // Heights at the ends of `frames` frames, and the lift-offs among them.
+  struct Reference {
+    std::vector<double> h;
+    int liftoffs = 0;
+    int touchdowns = 0;
+  };
+  static Reference reference(int frames) {
+    constexpr int sub = 20000;
+    const double dt = frame_s / sub;
+    Reference r;
+    double h = h0 + drop, v = 0.0;
+    const auto a = [](double y, double u) { return -g + normal(y, u) / m; };
+    for (int f = 0; f < frames; ++f) {
+      for (int i = 0; i < sub; ++i) {
+        const bool above = h >= h0;
+        const double k1v = a(h, v), k1h = v;
+        const double k2v = a(h + 0.5 * dt * k1h, v + 0.5 * dt * k1v), k2h = v + 0.5 * dt * k1v;
+        const double k3v = a(h + 0.5 * dt * k2h, v + 0.5 * dt * k2v), k3h = v + 0.5 * dt * k2v;
+        const double k4v = a(h + dt * k3h, v + dt * k3v), k4h = v + dt * k3v;
+        h += dt / 6.0 * (k1h + 2.0 * k2h + 2.0 * k3h + k4h);
+        v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        if (above && h < h0) ++r.touchdowns;
+        if (!above && h >= h0) ++r.liftoffs;
+      }
+      r.h.push_back(h);
+    }
+    return r;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("BDF goes on through a lift-off, where nothing jumps, with a fresh Jacobian") {
+  // At a touchdown the force jumps and BDF restarts; at a lift-off the force is already
+  // zero on both sides of the root and BDF keeps its history, but takes a fresh Jacobian:
+  // the one it has still holds the spring and damper. The heights keep to the exact ones
+  // within what the SportStar's tolerances leave over three bounces (2.6 mm, most of it
+  // from the contacts: 1.8 mm with a restart at every lift-off). What the fresh Jacobian
+  // is for shows on the rough runway's lateral tyre forces: test_manoeuvres, the take-offs
+  // at their 40 Hz.
+  constexpr int frames = 60;  // 1.5 s
+  const Bouncer::Reference ref = Bouncer::reference(frames);
+  REQUIRE(ref.touchdowns >= 3);
+  REQUIRE(ref.liftoffs >= 2);
+  Simulation sim = Bouncer::simulation();
+  sim.advance_to(frame_s, {});  // falling still: the roots are watched from here
+  const IntegratorStats start = sim.stats();
+  double worst = std::abs(sim.state().height_agl_m - ref.h[0]);
+  for (int i = 2; i <= frames; ++i) {
+    sim.advance_to(i * frame_s, {});
+    worst = std::max(worst,
+                     std::abs(sim.state().height_agl_m - ref.h[static_cast<std::size_t>(i - 1)]));
+  }
+  CAPTURE(worst);
+  CHECK(worst < 4e-3);
+  const IntegratorStats end = sim.stats();
+  CHECK(end.root_returns - start.root_returns == ref.touchdowns + ref.liftoffs);
+  CHECK(end.reinits - start.reinits == ref.touchdowns);
+  CHECK(end.jacobian_refreshes - start.jacobian_refreshes == ref.liftoffs);
+}
+
 TEST_CASE("BDF starts each restart with the Jacobian it last computed, while that is recent") {
   // The stiff spring-damper under BDF, restarted every 4 frames. Its exact solution is
   // followed to the same 1e-7, and the Jacobian is computed once, at the start: a

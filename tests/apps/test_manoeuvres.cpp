@@ -162,7 +162,8 @@ TEST_CASE("the take-offs at their 40 Hz fly as they do at tolerances a thousand 
   // pitch-up (where a Jacobian of the braked tyres once held the aircraft on its brakes
   // 50 ms too long and doubled it), the lift-off, and heading and height before the
   // turbulence (where Jacobians kept across the rough runway's lift-offs, stiff with the
-  // tyres that had left the ground, turned the heading 0.4 deg by 35 s).
+  // tyres that had left the ground, turned the heading 0.4 deg by 35 s; BDF going on
+  // through a lift-off with the Jacobian it had, 0.24 deg).
   const auto dir = out_dir("convergence");
   const std::filesystem::path tight = dir / "sportstar-tight.yaml";
   {
@@ -195,7 +196,8 @@ TEST_CASE("the take-offs at their 40 Hz fly as they do at tolerances a thousand 
     const auto at_34 = [](const CsvTable& log, const char* c) {
       return window(log, c, 33.95, 34.05).front();
     };
-    CHECK(std::abs(at_34(shipped, "heading_deg") - at_34(converged, "heading_deg")) < 0.25);
-    CHECK(std::abs(at_34(shipped, "alt_m") - at_34(converged, "alt_m")) < 0.2);
+    // The rough runway's lift-offs without a fresh Jacobian: 0.24 deg and 0.11 m off.
+    CHECK(std::abs(at_34(shipped, "heading_deg") - at_34(converged, "heading_deg")) < 0.1);
+    CHECK(std::abs(at_34(shipped, "alt_m") - at_34(converged, "alt_m")) < 0.07);
   }
 }
