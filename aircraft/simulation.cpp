@@ -53,13 +53,14 @@ constexpr long bdf_jacobian_steps = 1000;
 // from: Newton fails to converge with it, and CVODE shortens the step and asks again. One
 // stiffer than the model is not: its Newton matrix damps the corrections of the states
 // the lost stiffness acted on, and the iteration can pass its convergence test with the
-// step wrong. So the restart at a wheel's lift-off (a rising contact root) takes a fresh
-// one; and so does a restart made for a brake's release (brakes_released), whose
-// friction slope CVODE's own Jacobian, kept for up to bdf_jacobian_steps steps, would
-// still hold. Without the two, at 40 Hz the take-off stayed on its brakes 50 ms too long
-// and pitched up at 11 deg/s instead of 6.7, and the rough runway's lift-off turned the
-// heading by 0.4 deg: off the same runs at 1e-9 tolerances. Measured on the rough-runway
-// take-off (vibrations.yaml) before those two: 10 Jacobians computed instead of 31.
+// step wrong. So a wheel's lift-off (a rising contact root, where BDF goes on without a
+// restart) drops the kept one and takes a fresh one at the next step (refresh_jacobian);
+// and a restart made for a brake's release (brakes_released), whose friction slope
+// CVODE's own Jacobian, kept for up to bdf_jacobian_steps steps, would still hold, takes
+// a fresh one too. Without the two, at 40 Hz the take-off stayed on its brakes 50 ms too
+// long and pitched up at 11 deg/s instead of 6.7, and the rough runway's lift-offs turned
+// the heading by 0.4 deg (a kept Jacobian) or 0.24 deg (CVODE's own): off the same runs at
+// 1e-9 tolerances.
 constexpr double jacobian_reuse_age_s = 1.0;
 
 // CVODE's own steps between Newton matrix setups (its MSBP), restored after a setup forced
