@@ -191,14 +191,18 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
       double ease = 1.0;  // (1 - u)^k
       for (int i = 0; i < power_; ++i) ease *= 1.0 - u;
       // The target, and the offset from it that fades: where the move began and how much
-      // faster than the target it moved, braked by g.
+      // faster than the target it moved, braked by g; less the target's departure from
+      // the straight line it was on when the move began (zero for a target at rest), which
+      // fades in with s.
       const Vector6d target = as_vector(blend_into_cue_ ? cue : to_);
       const Vector6d offset = as_vector(from_) - as_vector(target_start_) +
                               (from_velocity_ - target_velocity_) * (u * duration_s_ * ease);
+      const Vector6d departure =
+          target - as_vector(target_start_) - target_velocity_ * (u * duration_s_);
       Vector6d fade = Vector6d::Constant(1.0 - smooth_step(u));
       if (heave_order_ == HeaveOrder::first) fade[2] = 1.0 - smooth_step(2.0 * u);
       if (heave_order_ == HeaveOrder::last) fade[2] = 1.0 - smooth_step(2.0 * u - 1.0);
-      last_ = as_pose(target + fade.cwiseProduct(offset));
+      last_ = as_pose(target + fade.cwiseProduct(offset - departure));
       if (elapsed_s_ >= duration_s_) {
         if (state_ == MotionState::engaging) state_ = MotionState::running;
         if (state_ == MotionState::parking) state_ = MotionState::parked;

@@ -65,6 +65,40 @@ TEST_CASE("engage rises from park to the cue without a jump, then follows the cu
   CHECK(pitch_at_half == doctest::Approx(0.01).epsilon(1e-9).scale(0));  // half-way tilted
 }
 
+TEST_CASE("a rise into an accelerating cue starts from rest and takes the cue up with s") {
+  // The cue stands still until the engage, then accelerates in surge at a = 0.1 m/s^2:
+  // x(t) = a t^2 / 2. The rise is P = B0 + vB0 t + s R + (1 - s)(A - B0 + (v0 - vB0) g),
+  // with the park pose A and the cue at rest then (v0 = vB0 = 0, B0 = 0 in surge), so
+  // in surge P = s(u) a t^2 / 2: no acceleration at first (s and its first two
+  // derivatives are zero at u = 0), a at the end. Taking the cue whole from the start,
+  // P = a t^2 / 2 + (1 - s)(A - B0), the platform accelerated at a from the first frame.
+  const double dt = 0.025, a = 0.1, T = 3.0;
+  MotionSupervisor m(lowered(), {T, 3.0, 2.0});
+  const Pose rest;
+  for (int i = 0; i < 4; ++i) m.step(rest, dt);  // parked, the cue seen at rest
+  m.engage();
+  std::vector<double> x{0.0};
+  const auto cue_at = [&](int k) {
+    Pose c;
+    c.p_w_m.x() = 0.5 * a * (k * dt) * (k * dt);
+    return c;
+  };
+  for (int k = 1; k <= 120; ++k) {
+    const Pose p = m.step(cue_at(k), dt);
+    x.push_back(p.p_w_m.x());
+    const double u = k * dt / T;
+    const double s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+    CHECK(p.p_w_m.x() == doctest::Approx(s * cue_at(k).p_w_m.x()).epsilon(1e-9).scale(0));
+  }
+  const auto accel = [&](std::size_t k) { return (x[k + 1] - 2.0 * x[k] + x[k - 1]) / (dt * dt); };
+  for (std::size_t k = 1; k <= 3; ++k) CHECK(std::abs(accel(k)) < 0.01 * a);
+  CHECK(x.back() == doctest::Approx(cue_at(120).p_w_m.x()).epsilon(1e-12).scale(0));
+  // On the cue at its own velocity, and on it from there (120 dt round to under 3 s).
+  CHECK(m.step(cue_at(121), dt).p_w_m.x() == doctest::Approx(cue_at(121).p_w_m.x()));
+  CHECK(m.state() == MotionState::running);
+  CHECK(m.step(cue_at(122), dt).p_w_m.x() == cue_at(122).p_w_m.x());
+}
+
 TEST_CASE("heave goes first out of the park pose and last into it") {
   // A park from a pose tilted at the workspace's edge: the tilt fades over the 3 s, the
   // heave waits for half of it, so the platform is not lowered while it is still tilted.

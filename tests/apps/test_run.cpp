@@ -782,6 +782,13 @@ TEST_CASE("a Maestro first connected mid-run rises from the park pose, smoothly"
   // rise of it (20 quarter-microseconds, half a degree), where the cue it would have been
   // sent stands some 1600 away.
   for (std::size_t i = 0; i < 6; ++i) CHECK(std::abs(f.front()[i] - f.back()[i]) <= 20);
+  // And it rises from rest: the rolling cue's own acceleration fades in, so the first
+  // frames move the servos 1, then 3 to 5 quarter-microseconds (taken whole, the cue's
+  // acceleration put them 2 to 8 off at once, then moved them 3 to 12).
+  for (std::size_t i = 0; i < 6; ++i) {
+    CHECK(std::abs(f[0][i] - f.back()[i]) <= 2);
+    CHECK(std::abs(f[1][i] - f[0][i]) <= 7);
+  }
   // The rise, heave first, into the rolling cue: within the platform's workspace and its
   // servos' speed and acceleration all the way, none of its frames limited.
   const auto events = summary(dir)["serial"]["events"];
