@@ -219,6 +219,12 @@ void Airframe::roots(const FlightCondition& condition, std::span<const double> x
   }
 }
 
+bool Airframe::continuous_at_rising_root(std::size_t i, const FlightCondition& condition,
+                                         std::span<const double> /*x*/) const {
+  return p_.gear && i < p_.gear->points.size() &&
+         contact_leaves_smoothly(p_.gear->points[i], condition, p_.cg_m);
+}
+
 AirframeParams read_airframe_params(const YamlMap& root, const Eigen::Vector3d& cg_m) {
   AirframeParams p;
   p.cg_m = cg_m;

@@ -63,6 +63,8 @@ class Airframe final : public ForceModel {
   std::size_t root_count() const override;
   void roots(const FlightCondition& condition, std::span<const double> x,
              std::span<double> g) const override;
+  bool continuous_at_rising_root(std::size_t i, const FlightCondition& condition,
+                                 std::span<const double> x) const override;
 
   // evaluate() with every intermediate result.
   AirframeOutputs outputs(const FlightCondition& condition, const ControlInputs& controls,

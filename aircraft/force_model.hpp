@@ -96,9 +96,16 @@ class ForceModel {
   // the integrator then drops the Jacobian it kept, which still has that stiffness).
   // They see the condition's geometry, kinematics and heights; its air data are left at
   // their defaults (the integrator evaluates roots at every step, and none needs them).
+  // At a root the integrator restarts (the force may jump there), unless
+  // continuous_at_rising_root says the force is continuous across root i rising through
+  // zero at this state: then BDF goes on with its history and takes a fresh Jacobian.
   virtual std::size_t root_count() const { return 0; }
   virtual void roots(const FlightCondition& /*condition*/, std::span<const double> /*x*/,
                      std::span<double> /*g*/) const {}
+  virtual bool continuous_at_rising_root(std::size_t /*i*/, const FlightCondition& /*condition*/,
+                                         std::span<const double> /*x*/) const {
+    return false;
+  }
 };
 
 }  // namespace aw::aircraft

@@ -38,6 +38,12 @@ double contact_root_m(const GearParams& p, const ContactPoint& c, const FlightCo
   return h_flat - runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
 }
 
+bool contact_leaves_smoothly(const ContactPoint& c, const FlightCondition& fc,
+                             const Eigen::Vector3d& cg_m) {
+  const Eigen::Vector3d v_n = fc.v_ned_mps + fc.r_nb * fc.omega_b_radps.cross(c.position_m - cg_m);
+  return c.damping_nspm * v_n.z() <= 0.0;
+}
+
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
                        const Eigen::Vector3d& cg_m, double rolled_distance_m) {
   GearOutput out;

@@ -78,6 +78,14 @@ double contact_height_m(const GearParams& p, const ContactPoint& c, const Flight
 double contact_root_m(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
                       const Eigen::Vector3d& cg_m, double rolled_distance_m);
 
+// Whether the contact's normal force is continuous where it leaves the ground here (its
+// height rising through zero). It is max(0, k d + c v_down) with the compression d going
+// to zero: zero on both sides where the contact point moves up (c v_down <= 0: the damper
+// took the force to zero before the tyre left the runway), a jump from c v_down to zero
+// where it still moves down while the runway's profile falls away faster under it.
+bool contact_leaves_smoothly(const ContactPoint& c, const FlightCondition& fc,
+                             const Eigen::Vector3d& cg_m);
+
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
                        const Eigen::Vector3d& cg_m, double rolled_distance_m);
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -141,8 +142,13 @@ struct Simulation::Callbacks {
     auto* sim = static_cast<Simulation*>(user);
     const auto n = static_cast<std::size_t>(N_VGetLength(y));
     const std::span<double> j_data(SUNDenseMatrix_Data(jac), n * n);
-    sim->end_jacobian_refresh();
-    const bool reuse = std::exchange(sim->reuse_jacobian_, false);
+    // A fresh Jacobian asked for without a restart (refresh_jacobian): this is it, and
+    // CVODE's frequencies go back. Nothing may throw through CVODE: a failure is fatal.
+    const bool refreshing = std::exchange(sim->refreshing_jacobian_, false);
+    if (refreshing && sim->restore_setup_frequencies() != CV_SUCCESS) return -1;
+    const bool reuse =
+        std::exchange(sim->reuse_jacobian_, false) && sim->jacobian_.size() == j_data.size();
+    if (refreshing && !reuse) ++sim->jacobians_refreshed_;
     if (reuse) {
       ++sim->jacobians_reused_;
       std::copy(sim->jacobian_.begin(), sim->jacobian_.end(), j_data.begin());
@@ -365,13 +371,16 @@ void Simulation::refresh_jacobian() {
   check(CVodeSetJacEvalFrequency(cvode_.get(), 1), "CVodeSetJacEvalFrequency");
   check(CVodeSetLSetupFrequency(cvode_.get(), 1), "CVodeSetLSetupFrequency");
   refreshing_jacobian_ = true;
-  ++jacobians_refreshed_;
+}
+
+int Simulation::restore_setup_frequencies() noexcept {
+  const int rc = CVodeSetJacEvalFrequency(cvode_.get(), bdf_jacobian_steps);
+  return rc != CV_SUCCESS ? rc : CVodeSetLSetupFrequency(cvode_.get(), bdf_setup_steps);
 }
 
 void Simulation::end_jacobian_refresh() {
   if (!std::exchange(refreshing_jacobian_, false)) return;
-  check(CVodeSetJacEvalFrequency(cvode_.get(), bdf_jacobian_steps), "CVodeSetJacEvalFrequency");
-  check(CVodeSetLSetupFrequency(cvode_.get(), bdf_setup_steps), "CVodeSetLSetupFrequency");
+  check(restore_setup_frequencies(), "CVodeSetJacEvalFrequency / CVodeSetLSetupFrequency");
 }
 
 void Simulation::restart() {
@@ -451,17 +460,25 @@ bool Simulation::integrate_to(double t_s) {
     }
     // A force-model event. Where a root falls (a wheel touches down) the right-hand side
     // jumps: the tyre's damper force starts at c v, not at 0; the integrator restarts.
-    // Where one rises (a wheel leaves the ground) nothing jumps: the damper took the
-    // tyre's force to zero before the contact point left the runway (c v < 0 as it
-    // rises), so the force is zero on both sides, and BDF goes on with its history. But
-    // its Jacobian, and the kept one, still hold the lost stiffness (see
-    // jacobian_reuse_age_s): the kept one is dropped and the next step takes a fresh one.
-    bool touchdown = false;
+    // Where one rises (a wheel leaves the ground) the model says whether anything jumps
+    // (continuous_at_rising_root): mostly not, as the damper took the tyre's force to
+    // zero before the contact point left the runway; then BDF goes on with its history.
+    // Either way its Jacobian, and the kept one, still hold the lost stiffness (see
+    // jacobian_reuse_age_s): the kept one is dropped, and the next step takes a fresh one.
+    // Adams restarts at every root, as it always has.
+    bool jumps = adams_;
+    const std::span<const double> model_x = span_of(y_.get()).subspan(rigid_body_state_size);
+    std::optional<FlightCondition> at_root;
+    for (std::size_t i = 1; i < roots_found_.size() && !jumps; ++i) {
+      if (roots_found_[i] < 0) jumps = true;
+      if (roots_found_[i] <= 0) continue;
+      if (!at_root) at_root = flight_condition(params_, env_, t_, body_, false);
+      jumps = !forces_->continuous_at_rising_root(i - 1, *at_root, model_x);
+    }
     for (std::size_t i = 1; i < roots_found_.size(); ++i) {
       if (roots_found_[i] > 0) jacobian_.clear();
-      if (roots_found_[i] < 0) touchdown = true;
     }
-    if (touchdown) {
+    if (jumps) {
       restart();
     } else {
       refresh_jacobian();

@@ -39,8 +39,9 @@
 //    without the restarts: 2e-15 in velocity, 4.0e-8 in position; with them 2e-15 and
 //    3.8e-8.
 // A root of a force model's event function where the force jumps (a wheel touching down)
-// restarts it too; one where it does not (the wheel leaving the ground, its force already
-// zero) takes a fresh BDF Jacobian at the next step instead.
+// restarts it too; one where the model says it does not (ForceModel::
+// continuous_at_rising_root: the wheel leaving the ground, its force already zero) takes
+// a fresh BDF Jacobian at the next step instead.
 //
 // Under ControlHold::linear (what the simulator uses) the inputs instead move linearly
 // over each frame from the last frame's values to the new ones, so they are continuous
@@ -105,7 +106,7 @@ struct IntegratorStats {
   long rhs_evaluations = 0;       // excluding those of difference-quotient Jacobians
   long jacobian_evaluations = 0;  // difference-quotient Jacobians computed (BDF)
   long jacobians_reused = 0;      // restarts that began with the last Jacobian (BDF)
-  long jacobian_refreshes = 0;    // fresh Jacobians asked for without a restart (lift-offs)
+  long jacobian_refreshes = 0;    // fresh Jacobians taken without a restart (lift-offs)
   long linear_solver_setups = 0;  // Newton matrix factorisations (BDF)
   long error_test_failures = 0;
   long reinits = 0;  // restarts at control changes, turbulence updates and events
@@ -177,6 +178,8 @@ class Simulation {
   // end of that request, once the Jacobian is taken, at a restart or at a switch of method.
   void refresh_jacobian();
   void end_jacobian_refresh();
+  // CVODE's Jacobian and setup frequencies put back to this class's; CVODE's return code.
+  int restore_setup_frequencies() noexcept;
   // Whether the Jacobian CVODE asks for first after a restart may be the kept one.
   void offer_kept_jacobian();
   // A CVODE memory for Adams (fixed point) or BDF (dense Newton), with its solvers.

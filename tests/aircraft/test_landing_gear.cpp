@@ -233,3 +233,38 @@ TEST_CASE("a cornering slip angle outside [0, 30] deg names its key") {
                          doctest::Contains(message), aw::YamlError);
   }
 }
+
+TEST_CASE("a contact leaves the ground smoothly exactly where its force is zero on both sides") {
+  // The normal force just inside the runway (1 um of compression) and just clear of it,
+  // against contact_leaves_smoothly: rising, the damper has taken the force to zero, and
+  // nothing jumps; still moving down as the runway's profile falls away faster under it
+  // (the root rises all the same), the force drops from c v_down to zero; with no damper
+  // the spring's force goes to zero with the compression.
+  GearParams g = c172_gear();
+  const ContactPoint& nose = g.points[0];
+  const double touch = nose.position_m.z();  // CG height at which the nose wheel touches
+  struct Case {
+    double v_down_mps, pitch_rate_radps, damping_nspm;
+    bool smooth;
+  };
+  // Pitching nose-up at 2 rad/s lifts the nose point (0.17 m ahead of the CG) at 0.35 m/s.
+  for (const Case k :
+       {Case{-0.3, 0.0, nose.damping_nspm, true}, Case{0.2, 0.0, nose.damping_nspm, false},
+        Case{0.2, 2.0, nose.damping_nspm, true}, Case{0.2, 0.0, 0.0, true}}) {
+    CAPTURE(k.v_down_mps);
+    CAPTURE(k.pitch_rate_radps);
+    g.points[0].damping_nspm = k.damping_nspm;
+    const auto force_at = [&](double h) {
+      FlightCondition fc = level_at(h);
+      fc.v_ned_mps = Eigen::Vector3d(0.0, 0.0, k.v_down_mps);
+      fc.omega_b_radps = Eigen::Vector3d(0.0, k.pitch_rate_radps, 0.0);
+      return -gear_wrench(g, fc, ControlInputs{}, Eigen::Vector3d::Zero(), 0.0).force_b_n.z();
+    };
+    const double jump = force_at(touch - 1e-6) - force_at(touch + 1e-6);
+    CHECK((std::abs(jump) < 1.0) == k.smooth);
+    FlightCondition fc = level_at(touch);
+    fc.v_ned_mps = Eigen::Vector3d(0.0, 0.0, k.v_down_mps);
+    fc.omega_b_radps = Eigen::Vector3d(0.0, k.pitch_rate_radps, 0.0);
+    CHECK(contact_leaves_smoothly(g.points[0], fc, Eigen::Vector3d::Zero()) == k.smooth);
+  }
+}

@@ -742,6 +742,8 @@ struct Bouncer {
 
   class Force : public ForceModel {
    public:
+    // says_smooth false: a model that does not vouch for its lift-offs (the default).
+    explicit Force(bool says_smooth) : says_smooth_(says_smooth) {}
     Wrench evaluate(const FlightCondition& f, const ControlInputs&, std::span<const double>,
                     std::span<double>) const override {
       Wrench w;
@@ -754,15 +756,23 @@ struct Bouncer {
                std::span<double> g) const override {
       g[0] = f.height_agl_m - h0;
     }
+    // Leaving the ground moving up, the damper has taken the force to zero already.
+    bool continuous_at_rising_root(std::size_t, const FlightCondition& f,
+                                   std::span<const double>) const override {
+      return says_smooth_ && c * f.v_ned_mps.z() <= 0.0;
+    }
+
+   private:
+    bool says_smooth_;
   };
 
-  static Simulation simulation() {
+  static Simulation simulation(bool says_smooth = true) {
     AircraftParams p = body(EarthModel::flat, asymmetric);
     p.mass.mass_kg = m;
     p.integrator.method = IntegrationMethod::bdf;
     p.integrator.rtol = 1e-5;  // the SportStar's tolerances
     p.integrator.atol = 1e-4;
-    return Simulation(p, std::make_shared<Force>(), at_height(h0 + drop));
+    return Simulation(p, std::make_shared<Force>(says_smooth), at_height(h0 + drop));
   }
 
   // Heights at the ends of `frames` frames, and the lift-offs among them.
@@ -824,6 +834,22 @@ TEST_CASE("BDF goes on through a lift-off, where nothing jumps, with a fresh Jac
   CHECK(end.root_returns - start.root_returns == ref.touchdowns + ref.liftoffs);
   CHECK(end.reinits - start.reinits == ref.touchdowns);
   CHECK(end.jacobian_refreshes - start.jacobian_refreshes == ref.liftoffs);
+  // One fresh Jacobian taken after each lift-off, and no more than one an event in all
+  // (a touchdown begins with the one kept): CVODE's frequencies went back each time.
+  CHECK(end.jacobian_evaluations - start.jacobian_evaluations >= ref.liftoffs);
+  CHECK(end.jacobian_evaluations - start.jacobian_evaluations <= ref.touchdowns + ref.liftoffs);
+  // Then at rest on the spring for a second: steps, and no Jacobian.
+  for (int i = frames + 1; i <= frames + 40; ++i) sim.advance_to(i * frame_s, {});
+  CHECK(sim.stats().steps > end.steps);
+  CHECK(sim.stats().jacobian_evaluations == end.jacobian_evaluations);
+
+  // A model that does not say its force is continuous there restarts at every root.
+  Simulation cautious = Bouncer::simulation(false);
+  cautious.advance_to(frame_s, {});
+  const IntegratorStats before = cautious.stats();
+  for (int i = 2; i <= frames; ++i) cautious.advance_to(i * frame_s, {});
+  CHECK(cautious.stats().reinits - before.reinits == ref.touchdowns + ref.liftoffs);
+  CHECK(cautious.stats().jacobian_refreshes == 0);
 }
 
 TEST_CASE("BDF starts each restart with the Jacobian it last computed, while that is recent") {
