@@ -79,6 +79,13 @@ void CsvLog::row(std::span<const double> values) {
   if (buffer_.size() > flush_threshold) flush();
 }
 
+void CsvLog::text_row(std::string_view cells) {
+  buffer_ += cells;
+  buffer_ += '\n';
+  ++rows_;
+  if (buffer_.size() > flush_threshold) flush();
+}
+
 void CsvLog::flush() {
   if (buffer_.empty() || fd_ < 0) return;
   // A failed write leaves the file at whatever part of the buffer went out; writing the

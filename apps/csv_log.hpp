@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace aw::apps {
@@ -23,6 +24,9 @@ class CsvLog {
   // Appends one row; values.size() must equal the number of columns. Non-finite values
   // are written as "nan" so a fault stays visible in the log.
   void row(std::span<const double> values);
+  // Appends one row given as its text, without the newline, for rows that hold words as
+  // well as numbers (the monitor's record); the caller keeps to the columns.
+  void text_row(std::string_view cells);
   // Writes what is buffered; throws std::runtime_error naming the path when the write
   // fails, after which the buffered rows are dropped and the file is cut back to its last
   // whole row.

@@ -180,9 +180,13 @@ int run_pose(const IkOptions& o, const pf::Geometry& g) {
 
   if (o.format == "json") {
     Json legs = Json::array(), servos = Json::array();
+    Json commanded_legs = Json::array(), commanded_servos = Json::array();
     for (double l : f.ik.leg_lengths_m) legs.push_back(number(l));
+    for (double l : limited_ik.leg_lengths_m) commanded_legs.push_back(number(l));
     if (rotary) {
       for (double a : f.ik.servo_angles_rad) servos.push_back(number(units::to_deg(a)));
+      for (double a : limited_ik.servo_angles_rad)
+        commanded_servos.push_back(number(units::to_deg(a)));
     }
     const Json j = {{"platform", g.name},
                     {"actuator_type", rotary ? "rotary_servo" : "linear"},
@@ -199,6 +203,8 @@ int run_pose(const IkOptions& o, const pf::Geometry& g) {
                     {"well_conditioned", f.well_conditioned},
                     {"limited", limited.limited},
                     {"limited_pose", json_offsets(offsets_of(g, limited.pose))},
+                    {"commanded_leg_lengths_m", commanded_legs},
+                    {"commanded_servo_angles_deg", commanded_servos},
                     {"base_joints_m", json_joints(g.base_w_m)},
                     {"platform_joints_m", f.finite ? json_joints(f.ik.platform_w_m) : Json()}};
     fmt::print("{}\n", j.dump(2));

@@ -1,16 +1,15 @@
 // aeroworks monitor: the reference cockpit display. Subscribes to the simulator's state
 // topics (their meanings: apps/dds_publish.hpp) and prints a live line a few times a second.
 #include "apps/commands.hpp"
+#include "apps/csv_log.hpp"
 #include "apps/monitor_line.hpp"
+#include "apps/signals.hpp"
 
 #include <fmt/core.h>
-#include <fmt/os.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -45,27 +44,26 @@ struct MonitorOptions {
   std::string identity = "observer";
 };
 
-std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) {
-  interrupted = true;
-}
-
-// One CSV row per number: receive_time_s, source_unix_time_s, topic, field, value.
+// One CSV row per number: receive_time_s, source_unix_time_s, topic, field, value. Written
+// in whole rows (CsvLog): a write that fails (a full disk, the file size limit) or a stop
+// leaves a file whose every row has its five cells.
 class Recorder {
  public:
-  explicit Recorder(const std::string& path) : file_(fmt::output_file(path)) {
-    file_.print("receive_time_s,source_unix_time_s,topic,field,value\n");
-  }
+  explicit Recorder(const std::string& path)
+      : log_(path, {"receive_time_s", "source_unix_time_s", "topic", "field", "value"}) {}
+  // Throws std::runtime_error naming the file when a write fails.
   template <class T>
   void record(std::string_view topic, const dds::Received<T>& r, double receive_time_s) {
     const double source_s = static_cast<double>(r.source_ns) * 1e-9;
     dds::for_each_field(r.value, [&](const std::string& field, double value) {
-      file_.print("{:.6f},{:.6f},{},{},{}\n", receive_time_s, source_s, topic, field, value);
+      log_.text_row(
+          fmt::format("{:.6f},{:.6f},{},{},{}", receive_time_s, source_s, topic, field, value));
     });
   }
+  void flush() { log_.flush(); }
 
  private:
-  fmt::ostream file_;
+  CsvLog log_;
 };
 
 // The newest sample of one topic, and how many arrived.
@@ -103,9 +101,10 @@ int run_monitor(const MonitorOptions& o) {
   fmt::print(stderr, "aeroworks monitor: domain {}, partition '{}', {}\n", o.domain, o.partition,
              config.cyclone_config);
 
-  interrupted = false;
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  // SIGINT, SIGTERM and SIGHUP end the loop; the record is closed on whole rows, and the
+  // process then ends by the signal (main).
+  install_stop_handlers();
+  std::string record_error;
 
   Latest<AeroWorks_AircraftState> a;
   Latest<AeroWorks_MotionCue> m;
@@ -123,11 +122,19 @@ int run_monitor(const MonitorOptions& o) {
       if (!r.valid_data) continue;
       latest.value = r.value;
       ++latest.received;
-      if (recorder) recorder->record(topic, r, now_s);
+      if (!recorder) continue;
+      try {
+        recorder->record(topic, r, now_s);
+      } catch (const std::runtime_error& e) {
+        // The display goes on; the record stops, on its last whole row.
+        record_error = e.what();
+        fmt::print(stderr, "aeroworks monitor: --record: {}; recording stopped\n", record_error);
+        recorder.reset();
+      }
     }
   };
 
-  while (!interrupted) {
+  while (!stop_requested()) {
     const auto now = Clock::now();
     if (o.duration_s > 0 && now - start >= std::chrono::duration<double>(o.duration_s)) break;
     // Sleep on the aircraft stream, the fastest one, but never past the next line (and not
@@ -160,8 +167,15 @@ int run_monitor(const MonitorOptions& o) {
       }
     }
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  if (recorder) {
+    try {
+      recorder->flush();
+    } catch (const std::runtime_error& e) {
+      record_error = e.what();
+      fmt::print(stderr, "aeroworks monitor: --record: {}\n", record_error);
+    }
+    recorder.reset();
+  }
 
   const long total = a.received + m.received + p.received + s.received + inputs;
   fmt::print(stderr,
@@ -180,7 +194,7 @@ int run_monitor(const MonitorOptions& o) {
                o.partition);
     return exit_nothing_heard;
   }
-  return 0;
+  return record_error.empty() ? 0 : 1;
 }
 
 }  // namespace
@@ -215,7 +229,8 @@ void register_monitor_command(CLI::App& app, int& exit_code) {
           },
           "LINES>=1"));
   cmd->add_option("--duration", options->duration_text,
-                  "stop after this long (seconds, or with a suffix: 500ms, 2min)");
+                  "stop after this long (seconds, or with a suffix: 500ms, 2min)")
+      ->check(non_empty_name("a duration"));
   cmd->add_option("--rate", options->line_rate_hz, "lines per second")
       ->check(finite_range(0.1, 100.0));
   CLI::Option* secure_dir = cmd->add_option("--secure-dir", options->secure_dir,

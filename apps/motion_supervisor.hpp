@@ -25,11 +25,11 @@
 // to the target and eases it to zero: on its own it decelerates at 2 k (v0 - vB0) / T at
 // first and carries the pose at most T/(k+1) (k/(k+1))^k |v0 - vB0| (k = 6:
 // 0.0567 T |v0 - vB0|; k = 2: 0.148 T |v0 - vB0|) beyond the smooth-step's path; a
-// platform that moves with a steadily moving cue it blends into is not slowed at all. A and v0 are the
-// pose the platform was commanded last, after the limits (commanded()), and its velocity
-// over the last frame: not the request, which the limiter may have held back or turned
-// around at the edge of the workspace. Where the platform is restarted (restart_from) it
-// is taken at rest, as the limiter takes it.
+// platform that moves with a steadily moving cue it blends into is not slowed at all. A and v0 are
+// the pose the platform was commanded last, after the limits (commanded()), and its velocity over
+// the last frame: not the request, which the limiter may have held back or turned around at the
+// edge of the workspace. Where the platform is restarted (restart_from) it is taken at rest, as the
+// limiter takes it.
 //
 // Heave goes first out of the park pose and last into it. The park pose is low, where the
 // platform can hardly tilt or translate; a straight path between it and a tilted pose

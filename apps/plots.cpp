@@ -173,8 +173,15 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::string program = "gnuplot", script_arg = script.string();
   char* argv[] = {program.data(), script_arg.data(), nullptr};
+  // In a process group of its own: a terminal's Ctrl-C or hang-up reaches this program,
+  // which ends the drawing itself (cancelled), not gnuplot half-way through an image.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = -1;
-  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, &attributes, argv, environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) {
     error = spawned == ENOENT ? std::string("gnuplot not found (Debian package gnuplot)")
@@ -183,26 +190,48 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
   }
   // Polled rather than a blocking wait: a signal need not reach this thread (a DDS
   // participant's threads may take it), so EINTR cannot be relied on to notice a stop.
+  const auto wait_for = [pid](int& status, int flags) {
+    pid_t done = -1;
+    do {
+      done = waitpid(pid, &status, flags);
+    } while (done < 0 && errno == EINTR);
+    return done;
+  };
   int status = 0;
+  bool ended = false;
   for (;;) {
-    const pid_t done = waitpid(pid, &status, cancelled ? WNOHANG : 0);
+    const pid_t done = wait_for(status, cancelled ? WNOHANG : 0);
     if (done == pid) break;
-    if (done < 0 && errno != EINTR) {
+    if (done < 0) {
       error = fmt::format("gnuplot: {}", std::strerror(errno));
       return false;
     }
-    if (done == 0 && cancelled()) {
+    if (cancelled()) {
+      // SIGTERM, and SIGKILL if gnuplot has not gone in 2 s.
       kill(pid, SIGTERM);
-      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      bool reaped = false;
+      for (int i = 0; i < 40 && !reaped; ++i) {
+        reaped = wait_for(status, WNOHANG) == pid;
+        if (!reaped) usleep(50'000);
       }
-      std::error_code ignored;
-      std::filesystem::remove(dir / (stem + ".png"), ignored);
-      std::filesystem::remove(dir / (stem + ".svg"), ignored);
-      std::filesystem::remove(log, ignored);
-      error = "stopped by a signal while drawing; the script is " + script.string();
-      return false;
+      if (!reaped) {
+        kill(pid, SIGKILL);
+        wait_for(status, 0);
+      }
+      ended = true;
+      break;
     }
-    if (done == 0) usleep(50'000);
+    usleep(50'000);
+  }
+  // A stop that came while gnuplot drew, however gnuplot ended: no half-drawn image is
+  // left to pass for a plot.
+  if (ended || (cancelled && cancelled())) {
+    std::error_code ignored;
+    std::filesystem::remove(dir / (stem + ".png"), ignored);
+    std::filesystem::remove(dir / (stem + ".svg"), ignored);
+    std::filesystem::remove(log, ignored);
+    error = "stopped by a signal while drawing; the script is " + script.string();
+    return false;
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     error = WIFEXITED(status)

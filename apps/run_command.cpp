@@ -675,6 +675,8 @@ int run(const RunOptions& o) {
       }
     }
   }
+  // The stop signals the frame loop answered (by parking); one after them cuts the plots.
+  const int signals_in_loop = stop_signal_count();
   if (log_error.empty()) {
     try {
       log.flush();
@@ -829,20 +831,19 @@ int run(const RunOptions& o) {
     console.err("aeroworks run: {} (the log ends early; no plots)\n", log_error);
     return 1;
   }
-  // A stop signal that comes while gnuplot draws (a long log's plots take seconds) ends
-  // the drawing: the platform is parked and every other output is written.
+  // A stop signal that comes after the frame loop (while the summary is written or gnuplot
+  // draws: a long log's plots take seconds) ends the drawing: the platform is parked and
+  // every other output is written.
   std::string plot_error;
-  const int signals_before_plots = stop_signal_count();
-  const auto stop_plots = [signals_before_plots] {
-    return stop_signal_count() > signals_before_plots;
-  };
+  const auto stop_plots = [signals_in_loop] { return stop_signal_count() > signals_in_loop; };
   if (!draw_plots(out_dir / "log.csv", out_dir, "motion", motion_panels(), plot_error, {},
                   stop_plots)) {
     console.err("aeroworks run: no plots: {}\n", plot_error);
   }
   if (!o.quiet) {
-    console.out("{}: {:.1f} s simulated in {:.2f} s ({}), log and plots in {}\n", sc.file,
-                sim.last().t_s, wall_s, stop_reason, out_dir.string());
+    console.out("{}: {:.1f} s simulated in {:.2f} s ({}), {} in {}\n", sc.file, sim.last().t_s,
+                wall_s, stop_reason, plot_error.empty() ? "log and plots" : "log (no plots)",
+                out_dir.string());
   }
   for (const nlohmann::json& v : failed)
     console.err("aeroworks run: {}: {}\n", sc.file, v.get<std::string>());
@@ -884,10 +885,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Folder for log.csv, summary.json and plots (default out/SCENARIO)")
       ->check(non_empty_name("a folder name"));
   cmd->add_option("--serial", o->serial, "Serial device of the Pololu Maestro (e.g. /dev/ttyACM0)")
-      ->check([](const std::string& device) {
-        return device.empty() ? std::string("an empty device name (an unset variable?)")
-                              : std::string();
-      });
+      ->check(non_empty_name("a device name"));
   cmd->add_flag("--dds", o->dds,
                 "Publish AircraftState (not with --source dds-motion), MotionCue, PlatformState "
                 "and SimStatus on DDS and take the controls from a DDS ControlInput writer when "

@@ -315,7 +315,10 @@ Scenario read_scenario(const YamlMap& root, const std::filesystem::path& folder)
       // row on (its last frame's end) would apply to the park alone, or to nothing.
       const double after_s = s.expect.back().after_s;
       const double last_row_s = static_cast<double>(frames) / s.rate_hz;
-      if (!(after_s >= 0.0 && after_s <= last_row_s + 1e-9)) {
+      if (!(after_s >= 0.0)) {
+        l.map(i).fail("after_s", "must not be negative (got " + format_number(after_s) + ")");
+      }
+      if (!(after_s <= last_row_s + 1e-9)) {
         l.map(i).fail("after_s", "must lie in [0, " + format_number(last_row_s) +
                                      "], the scenario's log rows (duration_s " +
                                      format_number(s.duration_s) + " at " +

@@ -1,5 +1,8 @@
 #include "apps/signals.hpp"
 
+#include <pthread.h>
+#include <signal.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -27,9 +30,13 @@ void install_stop_handlers() {
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = 0;  // no SA_RESTART: a blocking call returns EINTR and the loop checks the flag
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGHUP, &sa, nullptr);
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    // A signal ignored when the program started stays ignored: nohup's SIGHUP, a shell's
+    // SIGINT for a background job. The caller asked for the run to outlive it.
+    struct sigaction was {};
+    if (sigaction(signal, nullptr, &was) == 0 && was.sa_handler == SIG_IGN) continue;
+    sigaction(signal, &sa, nullptr);
+  }
   struct sigaction ignore {};
   ignore.sa_handler = SIG_IGN;
   sigemptyset(&ignore.sa_mask);
@@ -55,6 +62,12 @@ void clear_stop_request() {
 }
 
 int end_by_stop_signal(int exit_code) {
+  // From here a stop signal has nothing left to stop: this thread holds them (and the
+  // process drops them at its exit), so the signal read here stays the one acted on.
+  sigset_t stops;
+  sigemptyset(&stops);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&stops, s);
+  pthread_sigmask(SIG_BLOCK, &stops, nullptr);
   const int signal = stop_signal_number();
   if (signal == 0 || exit_code != 0) return exit_code;
   std::fflush(nullptr);
@@ -65,7 +78,7 @@ int end_by_stop_signal(int exit_code) {
   sigset_t unblock;
   sigemptyset(&unblock);
   sigaddset(&unblock, signal);
-  sigprocmask(SIG_UNBLOCK, &unblock, nullptr);
+  pthread_sigmask(SIG_UNBLOCK, &unblock, nullptr);
   std::raise(signal);
   return 128 + signal;  // not reached: the default action of all three ends the process
 }

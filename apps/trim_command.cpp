@@ -22,6 +22,7 @@
 #include "apps/commands.hpp"
 #include "apps/csv_log.hpp"
 #include "apps/plots.hpp"
+#include "apps/signals.hpp"
 #include "common/units.hpp"
 
 namespace aw::apps {
@@ -367,12 +368,18 @@ const std::vector<std::string> csv_columns{
 // altitude, and gamma where the target fixes it), Newton's residual and iterations and
 // converged 0, and its other values are NaN, so that neither the sweep's plot nor a
 // spreadsheet draws Newton's last iterate as a trim (the table and JSON still give it).
+// Whether the target fixes the flight-path angle (a given throttle solves for it, and a
+// trim on the ground has none).
+bool fixes_gamma(const TrimTarget& t) {
+  return !t.throttle && t.kind != TrimKind::ground;
+}
+
 std::vector<double> csv_row(const Point& p) {
   const TrimResult& r = p.result;
   const auto deg = [](double rad) { return units::to_deg(rad); };
   if (!r.converged) {
     const double none = std::numeric_limits<double>::quiet_NaN();
-    const bool gamma_given = !p.target.throttle && p.target.kind != TrimKind::ground;
+    const bool gamma_given = fixes_gamma(p.target);
     std::vector<double> row(csv_columns.size(), none);
     const auto set = [&](const std::string& column, double v) {
       const auto at = std::find(csv_columns.begin(), csv_columns.end(), column);
@@ -466,8 +473,12 @@ int run_trim(const TrimOptions& o) {
                                         {"Angle of attack", "deg", {"alpha_deg"}},
                                         {"Elevator", "deg", {"elevator_deg"}},
                                         {"Pitch attitude", "deg", {"theta_deg"}}};
+    // A stop signal while gnuplot draws ends the drawing, with no half-drawn image left,
+    // and then the process (main); before it, one ends the program at once, as always.
+    install_stop_handlers();
     std::string error;
-    if (!draw_plots(csv, dir, "trim_sweep", panels, error, {x_column, x_label, "linespoints"})) {
+    if (!draw_plots(csv, dir, "trim_sweep", panels, error, {x_column, x_label, "linespoints"},
+                    [] { return stop_requested(); })) {
       fmt::print(stderr, "aeroworks trim: no plot: {}\n", error);
     } else if (o.format == "table") {
       fmt::print("sweep written to {} and plotted in {}/trim_sweep.png, .svg\n", csv.string(),
@@ -481,7 +492,7 @@ int run_trim(const TrimOptions& o) {
       ++failed;
       // The asked flight-path angle too, where the target fixes one: a gamma sweep's
       // failures would otherwise read alike.
-      const bool gamma_given = !p.target.throttle && p.target.kind != TrimKind::ground;
+      const bool gamma_given = fixes_gamma(p.target);
       fmt::print(stderr, "aeroworks trim: {:.4g} m/s, {:.0f} m{}: {}\n", p.target.airspeed_mps,
                  p.target.altitude_m,
                  gamma_given ? fmt::format(", gamma {:.4g} deg", units::to_deg(p.target.gamma_rad))
@@ -526,7 +537,8 @@ void register_trim_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--modes", opts->modes, "Linearise and name the modes");
   cmd->add_option("--format", opts->format, "Output format")
       ->check(CLI::IsMember({"table", "json", "csv"}));
-  cmd->add_option("--out", opts->out_dir, "Folder for the sweep's CSV and plots (default: .)");
+  cmd->add_option("--out", opts->out_dir, "Folder for the sweep's CSV and plots (default: .)")
+      ->check(non_empty_name("a folder name"));
   cmd->callback([cmd, opts, &exit_code] {
     opts->airspeed_given = cmd->count("--airspeed") > 0;
     opts->altitude_given = cmd->count("--altitude") > 0;

@@ -1,5 +1,6 @@
-# Classical washout for a commercial six-DOF motion base of about +/-0.25 m surge and
-# sway, +/-0.18 m heave and +/-21 deg roll and pitch. Table 4.1 break frequencies (rad/s),
+# Classical washout for a commercial six-DOF motion base (data/platform/full-size.yaml),
+# tuned to keep within +/-0.25 m surge and sway, +/-0.18 m heave and +/-21 deg roll and
+# pitch: inside the base's excursions, with a margin. Table 4.1 break frequencies (rad/s),
 # third-order translational high-passes (Reid & Nahon 1985) so a sustained specific force
 # leaves no position offset. Limits bound the worst case as in classical.yaml.
 integrator: trapezoidal

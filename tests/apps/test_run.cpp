@@ -506,17 +506,17 @@ TEST_CASE(
 }
 
 TEST_CASE("a stop signal while gnuplot draws a long log ends the drawing, not the outputs") {
-  // 30 s at 1000 Hz: a 30 MB log whose plots take gnuplot seconds. The script is written
-  // just before gnuplot starts; a SIGINT then is one after the run and its park.
+  // 30 s at 1000 Hz: a 30 MB log whose plots take gnuplot seconds. gnuplot's log file is
+  // made as it starts; a SIGINT then is one after the run and its park.
   const auto dir = out_dir("signal-during-plots");
   const pid_t pid = spawn_run(source / "data/scenarios/cruise.yaml", dir,
                               {"--rate", "1000", "--duration", "30", "--fast", "--quiet"});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!std::filesystem::exists(dir / "motion.gp") &&
+  while (!std::filesystem::exists(dir / "motion.gnuplot.log") &&
          std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  REQUIRE(std::filesystem::exists(dir / "motion.gp"));
+  REQUIRE(std::filesystem::exists(dir / "motion.gnuplot.log"));
   REQUIRE(kill(pid, SIGINT) == 0);
   CHECK(ending_signal(pid) == SIGINT);
   // gnuplot was ended: no half-written image is left; the script stays to draw them later.
@@ -528,6 +528,44 @@ TEST_CASE("a stop signal while gnuplot draws a long log ends the drawing, not th
   CHECK(s["parked"] == true);
   const CsvTable log = read_csv(dir / "log.csv");
   CHECK(log.rows.size() >= 30 * 1000);
+}
+
+TEST_CASE("a stop signal ignored when the run starts stays ignored, as nohup asks") {
+  const auto dir = out_dir("nohup");
+  const pid_t pid = spawn_run(source / "data/scenarios/cruise.yaml", dir,
+                              {"--duration", "3", "--quiet"}, [] { signal(SIGHUP, SIG_IGN); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  REQUIRE(kill(pid, SIGHUP) == 0);  // the terminal closed
+  CHECK(exit_status(pid) == 0);
+  CHECK(summary(dir)["stop_reason"] == "end of scenario");
+}
+
+TEST_CASE("a stop signal while trim's gnuplot draws a long sweep ends the drawing") {
+  // Some 9500 trimmed points: seconds of gnuplot, whose log file is made as it starts.
+  const auto dir = out_dir("trim-signal");
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string out = dir.string();
+    execl(AW_AEROWORKS, AW_AEROWORKS, "trim", "--aircraft",
+          (source / "data/aircraft/f16.yaml").c_str(), "--sweep",
+          "airspeed=130ft/s:800ft/s:0.07ft/s", "--format", "csv", "--out", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!std::filesystem::exists(dir / "trim_sweep.gnuplot.log") &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  REQUIRE(std::filesystem::exists(dir / "trim_sweep.gnuplot.log"));
+  REQUIRE(kill(pid, SIGINT) == 0);
+  CHECK(ending_signal(pid) == SIGINT);
+  // No gnuplot left drawing behind it either: none of its images comes.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  CHECK_FALSE(std::filesystem::exists(dir / "trim_sweep.png"));
+  CHECK_FALSE(std::filesystem::exists(dir / "trim_sweep.svg"));
+  CHECK(std::filesystem::exists(dir / "trim_sweep.csv"));
 }
 
 TEST_CASE("a reader of the status output that goes away does not stop the run or its park") {

@@ -125,8 +125,8 @@ TEST_CASE("bad scenarios fail before the first frame, naming file, line and key"
         "s.yaml:14: expect[0].after_s: must lie in [0, 30], the scenario's log rows "
         "(duration_s 30 at 40 Hz): 100 would check none of them");
   CHECK(error_of("expect:\n  - {column: alt_m, min: 0, after_s: 30}\n") == "no error");
-  CHECK(error_of("expect:\n  - {column: alt_m, min: 0, after_s: -1}\n").find("after_s: must") !=
-        std::string::npos);
+  CHECK(error_of("expect:\n  - {column: alt_m, min: 0, after_s: -1}\n") ==
+        "s.yaml:14: expect[0].after_s: must not be negative (got -1)");
   CHECK(error_of("durations_s: 3\n") == "s.yaml:13: durations_s: unknown key");
 }
 

@@ -42,8 +42,9 @@ TEST_CASE("excursions respect the geometry's mirror symmetry: sway, roll and yaw
 }
 
 TEST_CASE("the full-size base reaches the excursions it was sized for") {
-  // About +/-0.25 m surge and sway, +/-0.18 m heave, +/-21 deg roll and pitch, +/-22 deg
-  // yaw (a commercial 6DOF base); the file's README section quotes the exact report.
+  // A commercial 6DOF base's budget: at least +/-0.23 m surge and sway, +/-0.18 m heave,
+  // +/-20.5 deg roll and pitch, +/-22 deg yaw. It reaches more (the file's comment and the
+  // README quote the report: yaw +/-25.1 deg, heave -0.20/+0.22 m).
   const WorkspaceReport& r = full_size_report();
   const double at_least[6] = {0.23, 0.23, 0.18, 20.5 * deg, 20.5 * deg, 22.0 * deg};
   for (std::size_t a = 0; a < 6; ++a) {

@@ -3,14 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "comms/dds/endpoint.hpp"
 #include "tests/comms/dds/dds_test_support.hpp"
@@ -145,4 +148,57 @@ TEST_CASE("aeroworks monitor shows a peer's escape bytes and absurd numbers as i
   CHECK(value_of["frame_rate_hz"] == "nan");
   CHECK(value_of["frame_compute_s"] == "-inf");
   std::filesystem::remove(csv);
+}
+
+namespace {
+
+// Whether every line of the file has the record's five cells and the file ends on a line.
+bool whole_rows(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (text.empty() || text.back() != '\n') return false;
+  for (const std::string& line : lines_of(text)) {
+    if (std::count(line.begin(), line.end(), ',') != 4) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("a record that cannot be written stops on its last whole row, and the monitor exits 1") {
+  // A file size limit of 20 KB stands in for a full disk; the peer fills it in moments.
+  const dds::DdsConfig config = t::loopback_test_config("monitor-full");
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
+                                    ("aw-monitor-full-" + std::to_string(getpid()) + ".csv");
+  t::ChildProcess peer(t::peer_command(config, {"--rate-hz", "100", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  std::vector<std::string> argv = {"/bin/sh", "-c", "ulimit -f 40; exec \"$0\" \"$@\""};
+  for (const std::string& a :
+       monitor_command(config, {"--duration", "2", "--record", csv.string()}))
+    argv.push_back(a);
+  t::ChildProcess monitor(argv, loopback_env());
+  CHECK(monitor.wait_exit(15s) == 1);
+  CHECK(lines_of(monitor.output()).size() >= 4);  // the display went on
+  CHECK(std::filesystem::file_size(csv) <= 40 * 512);
+  CHECK(whole_rows(csv));
+  std::filesystem::remove(csv);
+}
+
+TEST_CASE("SIGTERM or SIGHUP ends the monitor by that signal, its record on whole rows") {
+  const dds::DdsConfig config = t::loopback_test_config("monitor-stop");
+  t::ChildProcess peer(t::peer_command(config, {"--rate-hz", "200", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  for (const int signal : {SIGTERM, SIGHUP}) {
+    CAPTURE(signal);
+    const std::filesystem::path csv =
+        std::filesystem::temp_directory_path() /
+        ("aw-monitor-stop-" + std::to_string(getpid()) + "-" + std::to_string(signal) + ".csv");
+    t::ChildProcess monitor(monitor_command(config, {"--record", csv.string()}), loopback_env());
+    std::this_thread::sleep_for(1500ms);
+    monitor.signal(signal);
+    CHECK(monitor.wait_exit(10s) == 128 + signal);
+    CHECK(std::filesystem::file_size(csv) > 10000);
+    CHECK(whole_rows(csv));
+    std::filesystem::remove(csv);
+  }
 }
