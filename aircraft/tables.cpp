@@ -151,7 +151,7 @@ void flatten(const YAML::Node& node, const std::string& file, const std::string&
       continue;
     }
     double v = 0.0;
-    bool ok = item.IsScalar();
+    bool ok = item.IsScalar() && !detail::quoted(item);
     if (ok) {
       try {
         v = item.as<double>();

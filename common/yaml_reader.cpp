@@ -263,6 +263,10 @@ double YamlList::number(std::size_t index) const {
   const YAML::Node n = node_[index];
   const std::string item = path_ + "[" + std::to_string(index) + "]";
   double v = 0.0;
+  if (detail::quoted(n)) {
+    detail::throw_at(*file_, detail::line_of(n), item,
+                     "'" + n.Scalar() + "' is written in quotes: a string, not a number");
+  }
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {

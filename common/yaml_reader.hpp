@@ -158,6 +158,11 @@ namespace detail {
 [[noreturn]] void throw_at(const std::string& file, int line, const std::string& path,
                            const std::string& why);
 int line_of(const YAML::Node& node);
+// A scalar written in quotes ('5', "0.3"): a string, which yaml-cpp would still convert to
+// a number. Numbers and booleans are to be written bare.
+inline bool quoted(const YAML::Node& node) {
+  return node.IsScalar() && node.Tag() == "!";
+}
 }  // namespace detail
 
 template <class T>
@@ -165,6 +170,13 @@ T YamlMap::get(std::string_view key) const {
   const YAML::Node n = child(key);
   if (!n) fail(key, "required key is missing");
   T value{};
+  if constexpr (std::is_arithmetic_v<T>) {
+    if (detail::quoted(n)) {
+      detail::throw_at(*file_, detail::line_of(n), key_path(key),
+                       "'" + n.Scalar() + "' is written in quotes: a string, not a " +
+                           (std::is_same_v<T, bool> ? "true or false" : "number"));
+    }
+  }
   try {
     value = n.as<T>();
   } catch (const YAML::Exception&) {
