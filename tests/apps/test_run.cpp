@@ -74,6 +74,15 @@ int exit_status(pid_t pid) {
   return WEXITSTATUS(status);
 }
 
+// Whether the file appears within two minutes (looked for every 5 ms).
+bool appears(const std::filesystem::path& file) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!std::filesystem::exists(file) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return std::filesystem::exists(file);
+}
+
 // The signal that ended the child, 0 if it exited.
 int ending_signal(pid_t pid) {
   int status = 0;
@@ -388,6 +397,19 @@ TEST_CASE("a crossed expect limit fails the run and names the scenario line") {
         std::string::npos);
 }
 
+// A --fast run of the scenario into `out`: its exit status and what it wrote on stderr.
+struct Ran {
+  int rc;
+  std::string err;
+};
+Ran run_fast(const std::filesystem::path& scenario, const std::filesystem::path& out) {
+  const std::filesystem::path err = out.string() + ".err";
+  const int rc =
+      run_aeroworks(scenario.string() + " --fast --out " + out.string() + " 2>" + err.string());
+  std::ifstream in(err);
+  return {rc, std::string((std::istreambuf_iterator<char>(in)), {})};
+}
+
 TEST_CASE("an initial trim the aircraft cannot fly fails before the first frame at its key") {
   // A 30 deg climb at 50 m/s asks the 600 kg SportStar for 147 kW to climb alone (its
   // weight times the 25 m/s it rises), twice its engine's 73.5 kW before any drag.
@@ -395,12 +417,8 @@ TEST_CASE("an initial trim the aircraft cannot fly fails before the first frame 
   const auto steep = scenario_copy("cruise.yaml", dir / "steep.yaml", [](std::string& text) {
     replace_once(text, "  trim: level\n", "  trim: level\n  flight_path_deg: 30\n");
   });
-  const auto err = dir / "steep.err";
-  const int rc = run_aeroworks(steep.string() + " --fast --out " + (dir / "out").string() + " 2>" +
-                               err.string());
+  const auto [rc, text] = run_fast(steep, dir / "out");
   CHECK(rc == 1);
-  std::ifstream in(err);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
   CHECK_MESSAGE(
       text.find(steep.string() + ":15: initial.trim: the aircraft cannot be trimmed so: ") !=
           std::string::npos,
@@ -421,12 +439,8 @@ TEST_CASE("a start with the gear pressed deep into the runway fails before the f
   // 0.5 m up: the wheels 0.55 m into the runway, eleven times the 0.05 m the springs give
   // under the weight they share.
   const auto deep = start_at("237.5");
-  const auto err = dir / "deep.err";
-  const int rc = run_aeroworks(deep.string() + " --fast --out " + (dir / "deep").string() + " 2>" +
-                               err.string());
+  const auto [rc, text] = run_fast(deep, dir / "deep");
   CHECK(rc == 1);
-  std::ifstream in(err);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
   CHECK_MESSAGE(text.find(deep.string() + ":14: initial.alt_m: the gear is pressed up to 0.55 m") !=
                     std::string::npos,
                 text);
@@ -511,12 +525,7 @@ TEST_CASE("a stop signal while gnuplot draws a long log ends the drawing, not th
   const auto dir = out_dir("signal-during-plots");
   const pid_t pid = spawn_run(source / "data/scenarios/cruise.yaml", dir,
                               {"--rate", "1000", "--duration", "30", "--fast", "--quiet"});
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!std::filesystem::exists(dir / "motion.gnuplot.log") &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  REQUIRE(std::filesystem::exists(dir / "motion.gnuplot.log"));
+  REQUIRE(appears(dir / "motion.gnuplot.log"));
   REQUIRE(kill(pid, SIGINT) == 0);
   CHECK(ending_signal(pid) == SIGINT);
   // gnuplot was ended: no half-written image is left; the script stays to draw them later.
@@ -553,12 +562,7 @@ TEST_CASE("a stop signal while trim's gnuplot draws a long sweep ends the drawin
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!std::filesystem::exists(dir / "trim_sweep.gnuplot.log") &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  REQUIRE(std::filesystem::exists(dir / "trim_sweep.gnuplot.log"));
+  REQUIRE(appears(dir / "trim_sweep.gnuplot.log"));
   REQUIRE(kill(pid, SIGINT) == 0);
   CHECK(ending_signal(pid) == SIGINT);
   // No gnuplot left drawing behind it either: none of its images comes.
