@@ -465,7 +465,7 @@ bool Simulation::integrate_to(double t_s) {
     // zero before the contact point left the runway; then BDF goes on with its history.
     // Either way its Jacobian, and the kept one, still hold the lost stiffness (see
     // jacobian_reuse_age_s): the kept one is dropped, and the next step takes a fresh one.
-    // Adams restarts at every root, as it always has.
+    // Adams restarts at every root (no Jacobian to refresh, and its history is no help).
     bool jumps = adams_;
     const std::span<const double> model_x = span_of(y_.get()).subspan(rigid_body_state_size);
     std::optional<FlightCondition> at_root;

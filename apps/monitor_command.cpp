@@ -162,7 +162,9 @@ int run_monitor(const MonitorOptions& o) {
         const bool alive =
             aircraft.liveliness().alive_writers + status.liveliness().alive_writers > 0;
         fmt::print("{}\n", monitor_line(a.value, p.value, s.value, alive));
-        std::fflush(stdout);
+        // A reader that went away (`monitor | head`): SIGPIPE is ignored, so the failed
+        // write is the sign to stop, with the record closed as for a signal.
+        if (std::fflush(stdout) != 0) break;
         if (o.count > 0 && ++lines >= o.count) break;
       }
     }
@@ -192,7 +194,7 @@ int run_monitor(const MonitorOptions& o) {
   if (total == 0) {
     fmt::print(stderr, "aeroworks monitor: nothing heard on domain {}, partition '{}'\n", o.domain,
                o.partition);
-    return exit_nothing_heard;
+    return record_error.empty() ? exit_nothing_heard : 1;
   }
   return record_error.empty() ? 0 : 1;
 }

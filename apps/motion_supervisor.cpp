@@ -192,8 +192,8 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
       for (int i = 0; i < power_; ++i) ease *= 1.0 - u;
       // The target, and the offset from it that fades: where the move began and how much
       // faster than the target it moved, braked by g; less the target's departure from
-      // the straight line it was on when the move began (zero for a target at rest), which
-      // fades in with s.
+      // the straight line it was on when the move began (zero for a target at rest),
+      // which comes in over the first quarter of the move.
       const Vector6d target = as_vector(blend_into_cue_ ? cue : to_);
       const Vector6d offset = as_vector(from_) - as_vector(target_start_) +
                               (from_velocity_ - target_velocity_) * (u * duration_s_ * ease);
@@ -202,7 +202,8 @@ platform::Pose MotionSupervisor::step(const platform::Pose& cue, double dt_s) {
       Vector6d fade = Vector6d::Constant(1.0 - smooth_step(u));
       if (heave_order_ == HeaveOrder::first) fade[2] = 1.0 - smooth_step(2.0 * u);
       if (heave_order_ == HeaveOrder::last) fade[2] = 1.0 - smooth_step(2.0 * u - 1.0);
-      last_ = as_pose(target + fade.cwiseProduct(offset - departure));
+      const double departure_fade = 1.0 - smooth_step(4.0 * u);
+      last_ = as_pose(target + fade.cwiseProduct(offset) - departure_fade * departure);
       if (elapsed_s_ >= duration_s_) {
         if (state_ == MotionState::engaging) state_ = MotionState::running;
         if (state_ == MotionState::parking) state_ = MotionState::parked;

@@ -8,8 +8,8 @@
 //
 // A transition over T from pose A, moving at v0, to a target B(t) (a pose at rest, or the
 // moving cue it blends into, B(0) = B0 moving at vB0) follows
-//     P(t) = B0 + vB0 t + s(u) R(t) + (1 - s(u)) (A - B0 + (v0 - vB0) g(t)),
-//     R(t) = B(t) - B0 - vB0 t,   u = t / T,
+//     P(t) = B(t) + (1 - s(u)) (A - B0 + (v0 - vB0) g(t)) - (1 - s(4u)) R(t),
+//     R(t) = B(t) - B0 - vB0 t,   u = t / T,   (s(4u) = 1 from u = 1/4 on)
 //     s(u) = 10u^3 - 15u^4 + 6u^5,   g(t) = t (1 - u)^k,
 //     k = brake_power (blend_brake_power),
 // so the pose and its velocity are continuous at both ends: the platform neither jumps nor
@@ -18,10 +18,12 @@
 // is 1.875 |A - B0| / T, at u = 1/2), so a move from rest to rest is free of steps of
 // acceleration; the brake term's is the one it needs to take up v0 - vB0. R is the
 // target's departure from the straight line it was on when the move began (zero for a
-// target at rest, or one moving steadily); it comes in with s, so the cue's own
-// acceleration reaches the platform from nothing, not at full weight from the first frame
-// (a rise into a cue that accelerates starts from rest). (For a target at rest,
-// P = (1 - s)(A + v0 g) + s B.) The brake term g carries the velocity relative
+// target at rest, or one moving steadily); it comes in over the first quarter of the move,
+// so the cue's own acceleration reaches the platform from nothing, not at full weight from
+// the first frame (a rise into a cue that accelerates starts from rest). Over the whole
+// move instead, the line B0 + vB0 t would stand in for a cue that turns back (a
+// washout's), and carry the platform up to 30 % past the cue's own swing. (For a target
+// at rest, P = (1 - s)(A + v0 g) + s B.) The brake term g carries the velocity relative
 // to the target and eases it to zero: on its own it decelerates at 2 k (v0 - vB0) / T at
 // first and carries the pose at most T/(k+1) (k/(k+1))^k |v0 - vB0| (k = 6:
 // 0.0567 T |v0 - vB0|; k = 2: 0.148 T |v0 - vB0|) beyond the smooth-step's path; a

@@ -148,10 +148,21 @@ std::string gnuplot_script(const std::filesystem::path& csv, const std::filesyst
   return s;
 }
 
+void remove_plots(const std::filesystem::path& dir, const std::string& stem) {
+  std::error_code ignored;
+  std::filesystem::remove(dir / (stem + ".png"), ignored);
+  std::filesystem::remove(dir / (stem + ".svg"), ignored);
+}
+
 bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& dir,
                 const std::string& stem, const std::vector<PlotPanel>& panels, std::string& error,
                 const PlotAxis& x, const std::function<bool()>& cancelled) {
+  // An older run's images would stand beside this log as its plots whatever happens here:
+  // only a gnuplot that ends well leaves any.
+  remove_plots(dir, stem);
   const std::filesystem::path script = dir / (stem + ".gp");
+  const std::string stopped =
+      "stopped by a signal before drawing; the script is " + script.string();
   {
     std::ofstream f(script);
     if (!f) {
@@ -165,6 +176,10 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
       return false;
     }
   }
+  if (cancelled && cancelled()) {
+    error = stopped;
+    return false;
+  }
   // gnuplot is started directly, with no shell: the paths are arguments, never a command.
   const std::string log = (dir / (stem + ".gnuplot.log")).string();
   posix_spawn_file_actions_t actions;
@@ -174,11 +189,17 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
   std::string program = "gnuplot", script_arg = script.string();
   char* argv[] = {program.data(), script_arg.data(), nullptr};
   // In a process group of its own: a terminal's Ctrl-C or hang-up reaches this program,
-  // which ends the drawing itself (cancelled), not gnuplot half-way through an image.
+  // which ends the drawing itself (cancelled), not gnuplot half-way through an image. Its
+  // signals at their defaults, whatever this program ignores (SIGPIPE, SIGXFSZ: a file
+  // size limit then ends gnuplot rather than leaving it a short image to finish).
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
   posix_spawnattr_setpgroup(&attributes, 0);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGXFSZ}) sigaddset(&defaults, s);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
   pid_t pid = -1;
   const int spawned = posix_spawnp(&pid, "gnuplot", &actions, &attributes, argv, environ);
   posix_spawnattr_destroy(&attributes);
@@ -198,7 +219,7 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
     return done;
   };
   int status = 0;
-  bool ended = false;
+  bool ended = false;  // ended here, for a stop
   for (;;) {
     const pid_t done = wait_for(status, cancelled ? WNOHANG : 0);
     if (done == pid) break;
@@ -207,15 +228,15 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
       return false;
     }
     if (cancelled()) {
-      // SIGTERM, and SIGKILL if gnuplot has not gone in 2 s.
-      kill(pid, SIGTERM);
+      // SIGTERM to its group, and SIGKILL if gnuplot has not gone in 2 s.
+      kill(-pid, SIGTERM);
       bool reaped = false;
       for (int i = 0; i < 40 && !reaped; ++i) {
         reaped = wait_for(status, WNOHANG) == pid;
         if (!reaped) usleep(50'000);
       }
       if (!reaped) {
-        kill(pid, SIGKILL);
+        kill(-pid, SIGKILL);
         wait_for(status, 0);
       }
       ended = true;
@@ -223,24 +244,23 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
     }
     usleep(50'000);
   }
-  // A stop that came while gnuplot drew, however gnuplot ended: no half-drawn image is
-  // left to pass for a plot.
+  // Only a gnuplot that finished well leaves images (a stop that came as it finished does
+  // not undo them); any other end leaves none half-drawn.
+  if (!ended && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    std::filesystem::remove(dir / (stem + ".gnuplot.log"));
+    return true;
+  }
+  remove_plots(dir, stem);
   if (ended || (cancelled && cancelled())) {
     std::error_code ignored;
-    std::filesystem::remove(dir / (stem + ".png"), ignored);
-    std::filesystem::remove(dir / (stem + ".svg"), ignored);
     std::filesystem::remove(log, ignored);
     error = "stopped by a signal while drawing; the script is " + script.string();
     return false;
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    error = WIFEXITED(status)
-                ? fmt::format("gnuplot failed (exit {}); see {}", WEXITSTATUS(status), log)
-                : fmt::format("gnuplot ended by signal {}; see {}", WTERMSIG(status), log);
-    return false;
-  }
-  std::filesystem::remove(dir / (stem + ".gnuplot.log"));
-  return true;
+  error = WIFEXITED(status)
+              ? fmt::format("gnuplot failed (exit {}); see {}", WEXITSTATUS(status), log)
+              : fmt::format("gnuplot ended by signal {}; see {}", WTERMSIG(status), log);
+  return false;
 }
 
 }  // namespace aw::apps

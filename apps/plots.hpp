@@ -35,6 +35,9 @@ std::string gnuplot_script(const std::filesystem::path& csv, const std::filesyst
                            const std::string& stem, const std::vector<PlotPanel>& panels,
                            const PlotAxis& x = {});
 
+// Removes stem.png and stem.svg from dir (plots that do not belong to the log beside them).
+void remove_plots(const std::filesystem::path& dir, const std::string& stem);
+
 // Writes the script and runs gnuplot on it. Returns false (with the reason in `error`)
 // when gnuplot is missing or fails; the log itself is unaffected. While gnuplot draws,
 // `cancelled` is asked every 50 ms: when it says yes (a stop signal during a long log's

@@ -381,6 +381,7 @@ int run(const RunOptions& o) {
   comms::LinkState serial_state = comms::LinkState::connected;
   nlohmann::json serial_events = nlohmann::json::array();
   bool parking = false;
+  int signals_at_park = 0;  // the stop signals that had come when the park began
   double max_speed = 0.0;
   std::array<double, 6> lo{}, hi{};
   std::uint64_t frames = 0, serial_sent = 0, serial_dropped = 0;
@@ -458,6 +459,7 @@ int run(const RunOptions& o) {
       sim.pause();  // the aircraft stops; the platform parks smoothly from where it is
       sim.park();
       parking = true;
+      signals_at_park = stop_signal_count();
     }
     if (parking && sim.parked()) break;
     // A park takes 3 s; one restarted by a link that keeps coming back (each reconnect
@@ -675,8 +677,6 @@ int run(const RunOptions& o) {
       }
     }
   }
-  // The stop signals the frame loop answered (by parking); one after them cuts the plots.
-  const int signals_in_loop = stop_signal_count();
   if (log_error.empty()) {
     try {
       log.flush();
@@ -828,14 +828,14 @@ int run(const RunOptions& o) {
   }
 
   if (!log_error.empty()) {
+    remove_plots(out_dir, "motion");  // an older run's would pass for this log's
     console.err("aeroworks run: {} (the log ends early; no plots)\n", log_error);
     return 1;
   }
-  // A stop signal that comes after the frame loop (while the summary is written or gnuplot
-  // draws: a long log's plots take seconds) ends the drawing: the platform is parked and
-  // every other output is written.
+  // A stop signal that comes once the park began (the park itself runs on, to the end)
+  // cuts the plots: a long log's take seconds.
   std::string plot_error;
-  const auto stop_plots = [signals_in_loop] { return stop_signal_count() > signals_in_loop; };
+  const auto stop_plots = [&signals_at_park] { return stop_signal_count() > signals_at_park; };
   if (!draw_plots(out_dir / "log.csv", out_dir, "motion", motion_panels(), plot_error, {},
                   stop_plots)) {
     console.err("aeroworks run: no plots: {}\n", plot_error);

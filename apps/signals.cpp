@@ -62,13 +62,22 @@ void clear_stop_request() {
 }
 
 int end_by_stop_signal(int exit_code) {
-  // From here a stop signal has nothing left to stop: this thread holds them (and the
-  // process drops them at its exit), so the signal read here stays the one acted on.
+  // This thread holds the stop signals from here; one that came to it since is pending,
+  // and counts as one that came in time.
   sigset_t stops;
   sigemptyset(&stops);
   for (const int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&stops, s);
   pthread_sigmask(SIG_BLOCK, &stops, nullptr);
-  const int signal = stop_signal_number();
+  int signal = stop_signal_number();
+  sigset_t pending;
+  if (signal == 0 && sigpending(&pending) == 0) {
+    for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
+      if (sigismember(&pending, s) == 1) {
+        signal = s;
+        break;
+      }
+    }
+  }
   if (signal == 0 || exit_code != 0) return exit_code;
   std::fflush(nullptr);
   struct sigaction fallback {};

@@ -264,8 +264,9 @@ double YamlList::number(std::size_t index) const {
   const std::string item = path_ + "[" + std::to_string(index) + "]";
   double v = 0.0;
   if (detail::quoted(n)) {
-    detail::throw_at(*file_, detail::line_of(n), item,
-                     "'" + n.Scalar() + "' is written in quotes: a string, not a number");
+    detail::throw_at(
+        *file_, detail::line_of(n), item,
+        "'" + n.Scalar() + "' is a string (in quotes, or tagged as one), not a number");
   }
   try {
     v = n.as<double>();

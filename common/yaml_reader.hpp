@@ -158,10 +158,11 @@ namespace detail {
 [[noreturn]] void throw_at(const std::string& file, int line, const std::string& path,
                            const std::string& why);
 int line_of(const YAML::Node& node);
-// A scalar written in quotes ('5', "0.3"): a string, which yaml-cpp would still convert to
-// a number. Numbers and booleans are to be written bare.
+// A scalar that is a string however it reads: written in quotes ('5', "0.3") or as a
+// block (| or >), or tagged !!str. yaml-cpp would still convert it to a number. Numbers
+// and booleans are to be written bare.
 inline bool quoted(const YAML::Node& node) {
-  return node.IsScalar() && node.Tag() == "!";
+  return node.IsScalar() && (node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str");
 }
 }  // namespace detail
 
@@ -173,7 +174,7 @@ T YamlMap::get(std::string_view key) const {
   if constexpr (std::is_arithmetic_v<T>) {
     if (detail::quoted(n)) {
       detail::throw_at(*file_, detail::line_of(n), key_path(key),
-                       "'" + n.Scalar() + "' is written in quotes: a string, not a " +
+                       "'" + n.Scalar() + "' is a string (in quotes, or tagged as one), not a " +
                            (std::is_same_v<T, bool> ? "true or false" : "number"));
     }
   }

@@ -65,13 +65,14 @@ TEST_CASE("engage rises from park to the cue without a jump, then follows the cu
   CHECK(pitch_at_half == doctest::Approx(0.01).epsilon(1e-9).scale(0));  // half-way tilted
 }
 
-TEST_CASE("a rise into an accelerating cue starts from rest and takes the cue up with s") {
+TEST_CASE("a rise into an accelerating cue starts from rest and takes the cue up with s(4u)") {
   // The cue stands still until the engage, then accelerates in surge at a = 0.1 m/s^2:
-  // x(t) = a t^2 / 2. The rise is P = B0 + vB0 t + s R + (1 - s)(A - B0 + (v0 - vB0) g),
+  // x(t) = a t^2 / 2. The rise is P = B + (1 - s)(A - B0 + (v0 - vB0) g) - (1 - s(4u)) R,
   // with the park pose A and the cue at rest then (v0 = vB0 = 0, B0 = 0 in surge), so
-  // in surge P = s(u) a t^2 / 2: no acceleration at first (s and its first two
-  // derivatives are zero at u = 0), a at the end. Taking the cue whole from the start,
-  // P = a t^2 / 2 + (1 - s)(A - B0), the platform accelerated at a from the first frame.
+  // in surge P = s(4u) a t^2 / 2: no acceleration at first (s and its first two
+  // derivatives are zero at u = 0), the cue itself from a quarter of the rise on. Taking
+  // the cue whole from the start, P = a t^2 / 2 + (1 - s)(A - B0), the platform
+  // accelerated at a from the first frame.
   const double dt = 0.025, a = 0.1, T = 3.0;
   MotionSupervisor m(lowered(), {T, 3.0, 2.0});
   const Pose rest;
@@ -86,17 +87,39 @@ TEST_CASE("a rise into an accelerating cue starts from rest and takes the cue up
   for (int k = 1; k <= 120; ++k) {
     const Pose p = m.step(cue_at(k), dt);
     x.push_back(p.p_w_m.x());
-    const double u = k * dt / T;
+    const double u = std::min(4.0 * k * dt / T, 1.0);
     const double s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
     CHECK(p.p_w_m.x() == doctest::Approx(s * cue_at(k).p_w_m.x()).epsilon(1e-9).scale(0));
   }
   const auto accel = [&](std::size_t k) { return (x[k + 1] - 2.0 * x[k] + x[k - 1]) / (dt * dt); };
-  for (std::size_t k = 1; k <= 3; ++k) CHECK(std::abs(accel(k)) < 0.01 * a);
+  for (std::size_t k = 1; k <= 3; ++k) CHECK(std::abs(accel(k)) < 0.1 * a);
   CHECK(x.back() == doctest::Approx(cue_at(120).p_w_m.x()).epsilon(1e-12).scale(0));
   // On the cue at its own velocity, and on it from there (120 dt round to under 3 s).
   CHECK(m.step(cue_at(121), dt).p_w_m.x() == doctest::Approx(cue_at(121).p_w_m.x()));
   CHECK(m.state() == MotionState::running);
   CHECK(m.step(cue_at(122), dt).p_w_m.x() == cue_at(122).p_w_m.x());
+}
+
+TEST_CASE("a rise into a cue that turns back does not overshoot its swing") {
+  // A surge cue X sin(w t), engaged at a zero crossing, at its full speed X w: the straight
+  // line the cue was on leaves its swing after a radian. Rising from park over 3 s at
+  // w = 2 rad/s, the platform's surge stays within 2 % of X (1.017 X: the offset's own
+  // brake term); the line taken in over the whole rise carried it to 1.295 X.
+  const double dt = 0.025, X = 0.02, w = 2.0;
+  MotionSupervisor m(lowered(), {3.0, 3.0, 2.0});
+  const auto cue_at = [&](int k) {
+    Pose c;
+    c.p_w_m.x() = X * std::sin(w * k * dt);
+    return c;
+  };
+  m.step(cue_at(-1), dt);  // parked: the cue seen moving
+  m.step(cue_at(0), dt);
+  m.engage();
+  double peak = 0.0;
+  for (int k = 1; k <= 125; ++k) peak = std::max(peak, std::abs(m.step(cue_at(k), dt).p_w_m.x()));
+  CHECK(m.state() == MotionState::running);
+  CHECK(peak < 1.02 * X);
+  CHECK(peak > X);  // it does reach the cue's swing
 }
 
 TEST_CASE("heave goes first out of the park pose and last into it") {

@@ -139,15 +139,20 @@ TEST_CASE("only regular files are read: a device or a folder is refused, not rea
 
 TEST_CASE("a number or a boolean written in quotes is a string, and refused as one") {
   const YamlMap root = YamlMap::load_string(
-      "t_s: '5'\nrate_hz: \"40\"\nbare: 5\nflag: 'true'\nname: '5'\nlist: [1, '2']\n", "s.yaml");
+      "t_s: '5'\nrate_hz: \"40\"\nbare: 5\nflag: 'true'\nname: '5'\nlist: [1, '2']\n"
+      "tagged: !!str 7\nfloat: !!float '8'\n",
+      "s.yaml");
   CHECK(error_of([&] { (void)root.get<double>("t_s"); }) ==
-        "s.yaml:1: t_s: '5' is written in quotes: a string, not a number");
+        "s.yaml:1: t_s: '5' is a string (in quotes, or tagged as one), not a number");
   CHECK(error_of([&] { (void)root.get<double>("rate_hz"); }) ==
-        "s.yaml:2: rate_hz: '40' is written in quotes: a string, not a number");
+        "s.yaml:2: rate_hz: '40' is a string (in quotes, or tagged as one), not a number");
   CHECK(root.get<double>("bare") == 5.0);
   CHECK(error_of([&] { (void)root.get<bool>("flag"); }) ==
-        "s.yaml:4: flag: 'true' is written in quotes: a string, not a true or false");
+        "s.yaml:4: flag: 'true' is a string (in quotes, or tagged as one), not a true or false");
   CHECK(root.get<std::string>("name") == "5");  // a string where a string is asked
+  CHECK(error_of([&] { (void)root.get<double>("tagged"); }) ==
+        "s.yaml:7: tagged: '7' is a string (in quotes, or tagged as one), not a number");
+  CHECK(root.get<double>("float") == 8.0);  // quoted, but tagged a number
   CHECK(error_of([&] { (void)root.list("list").number(1); }) ==
-        "s.yaml:6: list[1]: '2' is written in quotes: a string, not a number");
+        "s.yaml:6: list[1]: '2' is a string (in quotes, or tagged as one), not a number");
 }

@@ -202,3 +202,20 @@ TEST_CASE("SIGTERM or SIGHUP ends the monitor by that signal, its record on whol
     std::filesystem::remove(csv);
   }
 }
+
+TEST_CASE("a reader of the monitor's lines that goes away ends it, its record closed") {
+  // `aeroworks monitor | head -2` with no --duration: the third line's write fails.
+  const dds::DdsConfig config = t::loopback_test_config("monitor-pipe");
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
+                                    ("aw-monitor-pipe-" + std::to_string(getpid()) + ".csv");
+  t::ChildProcess peer(t::peer_command(config, {"--rate-hz", "40", "--duration-s", "0"}));
+  REQUIRE(peer.wait_for_line("ready", 5s));
+  std::vector<std::string> argv = {"/bin/sh", "-c", "\"$0\" \"$@\" | head -2"};
+  for (const std::string& a : monitor_command(config, {"--rate", "20", "--record", csv.string()}))
+    argv.push_back(a);
+  t::ChildProcess pipeline(argv, loopback_env());
+  CHECK(pipeline.wait_exit(10s) == 0);  // the shell's status: head's
+  CHECK(lines_of(pipeline.output()).size() == 2);
+  CHECK(whole_rows(csv));
+  std::filesystem::remove(csv);
+}
