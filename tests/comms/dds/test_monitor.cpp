@@ -163,6 +163,13 @@ bool whole_rows(const std::filesystem::path& csv) {
   return true;
 }
 
+// The command run by /bin/sh's `script`, which names it "$0" "$@".
+std::vector<std::string> in_shell(const std::string& script, const std::vector<std::string>& argv) {
+  std::vector<std::string> out = {"/bin/sh", "-c", script};
+  out.insert(out.end(), argv.begin(), argv.end());
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("a record that cannot be written stops on its last whole row, and the monitor exits 1") {
@@ -172,11 +179,10 @@ TEST_CASE("a record that cannot be written stops on its last whole row, and the 
                                     ("aw-monitor-full-" + std::to_string(getpid()) + ".csv");
   t::ChildProcess peer(t::peer_command(config, {"--rate-hz", "100", "--duration-s", "0"}));
   REQUIRE(peer.wait_for_line("ready", 5s));
-  std::vector<std::string> argv = {"/bin/sh", "-c", "ulimit -f 40; exec \"$0\" \"$@\""};
-  for (const std::string& a :
-       monitor_command(config, {"--duration", "2", "--record", csv.string()}))
-    argv.push_back(a);
-  t::ChildProcess monitor(argv, loopback_env());
+  t::ChildProcess monitor(
+      in_shell("ulimit -f 40; exec \"$0\" \"$@\"",
+               monitor_command(config, {"--duration", "2", "--record", csv.string()})),
+      loopback_env());
   CHECK(monitor.wait_exit(15s) == 1);
   CHECK(lines_of(monitor.output()).size() >= 4);  // the display went on
   CHECK(std::filesystem::file_size(csv) <= 40 * 512);
@@ -210,10 +216,10 @@ TEST_CASE("a reader of the monitor's lines that goes away ends it, its record cl
                                     ("aw-monitor-pipe-" + std::to_string(getpid()) + ".csv");
   t::ChildProcess peer(t::peer_command(config, {"--rate-hz", "40", "--duration-s", "0"}));
   REQUIRE(peer.wait_for_line("ready", 5s));
-  std::vector<std::string> argv = {"/bin/sh", "-c", "\"$0\" \"$@\" | head -2"};
-  for (const std::string& a : monitor_command(config, {"--rate", "20", "--record", csv.string()}))
-    argv.push_back(a);
-  t::ChildProcess pipeline(argv, loopback_env());
+  t::ChildProcess pipeline(
+      in_shell("\"$0\" \"$@\" | head -2",
+               monitor_command(config, {"--rate", "20", "--record", csv.string()})),
+      loopback_env());
   CHECK(pipeline.wait_exit(10s) == 0);  // the shell's status: head's
   CHECK(lines_of(pipeline.output()).size() == 2);
   CHECK(whole_rows(csv));
