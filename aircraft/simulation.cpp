@@ -466,15 +466,19 @@ bool Simulation::integrate_to(double t_s) {
     // Either way its Jacobian, and the kept one, still hold the lost stiffness (see
     // jacobian_reuse_age_s): the kept one is dropped, and the next step takes a fresh one.
     // Adams restarts at every root (no Jacobian to refresh, and its history is no help).
+    // (The CG's height rising through zero, with no contact root, restarts as well.)
     bool jumps = adams_;
+    bool lifted = false;
     const std::span<const double> model_x = span_of(y_.get()).subspan(rigid_body_state_size);
     std::optional<FlightCondition> at_root;
     for (std::size_t i = 1; i < roots_found_.size() && !jumps; ++i) {
       if (roots_found_[i] < 0) jumps = true;
       if (roots_found_[i] <= 0) continue;
+      lifted = true;
       if (!at_root) at_root = flight_condition(params_, env_, t_, body_, false);
       jumps = !forces_->continuous_at_rising_root(i - 1, *at_root, model_x);
     }
+    jumps = jumps || !lifted;
     for (std::size_t i = 1; i < roots_found_.size(); ++i) {
       if (roots_found_[i] > 0) jacobian_.clear();
     }
