@@ -161,8 +161,6 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
   // only a gnuplot that ends well leaves any.
   remove_plots(dir, stem);
   const std::filesystem::path script = dir / (stem + ".gp");
-  const std::string stopped =
-      "stopped by a signal before drawing; the script is " + script.string();
   {
     std::ofstream f(script);
     if (!f) {
@@ -177,7 +175,7 @@ bool draw_plots(const std::filesystem::path& csv, const std::filesystem::path& d
     }
   }
   if (cancelled && cancelled()) {
-    error = stopped;
+    error = "stopped by a signal before drawing; the script is " + script.string();
     return false;
   }
   // gnuplot is started directly, with no shell: the paths are arguments, never a command.

@@ -36,6 +36,12 @@ std::vector<std::pair<std::string, std::string>> loopback_env() {
   return {{"CYCLONEDDS_URI", dds::loopback_config()}};
 }
 
+// A --record file of this test process's own in the temporary folder.
+std::filesystem::path record_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("aw-monitor-" + (name.empty() ? "" : name + "-") + std::to_string(getpid()) + ".csv");
+}
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -47,8 +53,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 TEST_CASE("aeroworks monitor prints live lines and records every topic of another process") {
   const dds::DdsConfig config = t::loopback_test_config("monitor");
-  const std::filesystem::path csv =
-      std::filesystem::temp_directory_path() / ("aw-monitor-" + std::to_string(getpid()) + ".csv");
+  const std::filesystem::path csv = record_path("");
   t::ChildProcess peer(t::peer_command(config, {"--rate-hz", "40", "--duration-s", "0"}));
   REQUIRE(peer.wait_for_line("ready", 5s));
 
@@ -116,8 +121,7 @@ TEST_CASE("aeroworks monitor exits non-zero when nothing is heard") {
 
 TEST_CASE("aeroworks monitor shows a peer's escape bytes and absurd numbers as inert text") {
   const dds::DdsConfig config = t::loopback_test_config("monitor-hostile");
-  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
-                                    ("aw-monitor-hostile-" + std::to_string(getpid()) + ".csv");
+  const std::filesystem::path csv = record_path("hostile");
   const dds::Participant participant(config);
   const dds::Writer<AeroWorks_SimStatus> writer(participant);
   AeroWorks_SimStatus s{};
@@ -175,8 +179,7 @@ std::vector<std::string> in_shell(const std::string& script, const std::vector<s
 TEST_CASE("a record that cannot be written stops on its last whole row, and the monitor exits 1") {
   // A file size limit of 20 KB stands in for a full disk; the peer fills it in moments.
   const dds::DdsConfig config = t::loopback_test_config("monitor-full");
-  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
-                                    ("aw-monitor-full-" + std::to_string(getpid()) + ".csv");
+  const std::filesystem::path csv = record_path("full");
   t::ChildProcess peer(t::peer_command(config, {"--rate-hz", "100", "--duration-s", "0"}));
   REQUIRE(peer.wait_for_line("ready", 5s));
   t::ChildProcess monitor(
@@ -196,9 +199,7 @@ TEST_CASE("SIGTERM or SIGHUP ends the monitor by that signal, its record on whol
   REQUIRE(peer.wait_for_line("ready", 5s));
   for (const int signal : {SIGTERM, SIGHUP}) {
     CAPTURE(signal);
-    const std::filesystem::path csv =
-        std::filesystem::temp_directory_path() /
-        ("aw-monitor-stop-" + std::to_string(getpid()) + "-" + std::to_string(signal) + ".csv");
+    const std::filesystem::path csv = record_path("stop-" + std::to_string(signal));
     t::ChildProcess monitor(monitor_command(config, {"--record", csv.string()}), loopback_env());
     std::this_thread::sleep_for(1500ms);
     monitor.signal(signal);
@@ -212,8 +213,7 @@ TEST_CASE("SIGTERM or SIGHUP ends the monitor by that signal, its record on whol
 TEST_CASE("a reader of the monitor's lines that goes away ends it, its record closed") {
   // `aeroworks monitor | head -2` with no --duration: the third line's write fails.
   const dds::DdsConfig config = t::loopback_test_config("monitor-pipe");
-  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
-                                    ("aw-monitor-pipe-" + std::to_string(getpid()) + ".csv");
+  const std::filesystem::path csv = record_path("pipe");
   t::ChildProcess peer(t::peer_command(config, {"--rate-hz", "40", "--duration-s", "0"}));
   REQUIRE(peer.wait_for_line("ready", 5s));
   t::ChildProcess pipeline(
