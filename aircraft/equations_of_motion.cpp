@@ -18,26 +18,34 @@ namespace {
 struct Kinematics {
   Eigen::Matrix3d r_eb;  // body -> ECEF (flat: body -> NED)
   Eigen::Matrix3d r_nb;  // body -> local NED
-  Geodetic position;
+  Geodetic position;     // latitude and longitude only `with_angles`
 };
 
+// The derivative needs the height and the local frame, not the latitude and longitude:
+// those only `with_angles` (for the outputs), as they cost two arc tangents.
 Kinematics kinematics(const AircraftParams& params, const Environment& env,
-                      const RigidBodyState& state) {
+                      const RigidBodyState& state, bool with_angles = false) {
   Kinematics k;
   k.r_eb = rotation_from_wxyz(state.q_wxyz);
   if (params.earth.model == EarthModel::flat) {
     k.r_nb = k.r_eb;
     const Geodetic& o = env.flat_origin;
-    // Small-offset geodetic position on the tangent plane, for display and air data.
-    k.position.lat_rad =
-        o.lat_rad + state.position_m.x() / (meridian_radius_m(o.lat_rad) + o.alt_m);
-    k.position.lon_rad =
-        o.lon_rad + state.position_m.y() /
-                        ((prime_vertical_radius_m(o.lat_rad) + o.alt_m) * std::cos(o.lat_rad));
     k.position.alt_m = o.alt_m - state.position_m.z();
+    if (with_angles) {
+      // Small-offset geodetic position on the tangent plane, for display.
+      k.position.lat_rad =
+          o.lat_rad + state.position_m.x() / (meridian_radius_m(o.lat_rad) + o.alt_m);
+      k.position.lon_rad =
+          o.lon_rad + state.position_m.y() /
+                          ((prime_vertical_radius_m(o.lat_rad) + o.alt_m) * std::cos(o.lat_rad));
+    }
   } else {
     LocalVertical vertical;
-    k.position = ecef_to_geodetic(state.position_m, vertical);
+    if (with_angles) {
+      k.position = ecef_to_geodetic(state.position_m, vertical);
+    } else {
+      k.position.alt_m = ecef_to_height_m(state.position_m, vertical);
+    }
     k.r_nb = ned_to_ecef(vertical).transpose() * k.r_eb;
   }
   return k;
@@ -68,7 +76,7 @@ FlightCondition flight_condition(const AircraftParams& params, const Environment
 
 FlightCondition flight_condition(const AircraftParams& params, const Environment& env, double t_s,
                                  const RigidBodyState& state, bool with_air, Geodetic& position) {
-  const Kinematics k = kinematics(params, env, state);
+  const Kinematics k = kinematics(params, env, state, true);
   position = k.position;
   return condition_from(params, env, t_s, state, k, with_air);
 }
@@ -82,7 +90,6 @@ MotionEvaluation evaluate_motion(const AircraftParams& params, const ForceModel*
     // The force model needs the whole flight condition (local frame, air data).
     const Kinematics k = kinematics(params, env, state);
     e.r_eb = k.r_eb;
-    e.position = k.position;
     e.condition = condition_from(params, env, t_s, state, k, true);
     e.wrench = forces->evaluate(e.condition, controls, model_x, model_xdot);
   } else {
@@ -119,14 +126,15 @@ MotionEvaluation evaluate_motion(const AircraftParams& params, const ForceModel*
 
 Geodetic geodetic_position(const AircraftParams& params, const Environment& env,
                            const RigidBodyState& state) {
-  return kinematics(params, env, state).position;
+  return kinematics(params, env, state, true).position;
 }
 
 double height_above_ground_m(const AircraftParams& params, const Environment& env,
                              const RigidBodyState& state) {
+  LocalVertical unused;
   const double alt = params.earth.model == EarthModel::flat
                          ? env.flat_origin.alt_m - state.position_m.z()
-                         : ecef_to_geodetic(state.position_m).alt_m;
+                         : ecef_to_height_m(state.position_m, unused);
   return alt - env.ground_elevation_m;
 }
 

@@ -28,14 +28,13 @@ inline constexpr double quaternion_norm_gain_per_s = 1.0;
 // that outputs and force models need.
 struct MotionEvaluation {
   RigidBodyRates rates;
-  // What the force model saw, and the CG's geodetic position: filled only when there is a
-  // force model (a bare body's derivative needs neither the local frame nor the air).
+  // What the force model saw: filled only when there is a force model (a bare body's
+  // derivative needs neither the local frame nor the air).
   FlightCondition condition;
   Wrench wrench;                       // about the CG, body axes
   Eigen::Vector3d gravity_b_mps2;      // g of eq. 6.6 (gravitation + centrifugal)
   Eigen::Vector3d earth_rate_b_radps;  // omega_e/i in body axes (zero when flat)
   Eigen::Matrix3d r_eb;                // body -> ECEF (flat: body -> NED)
-  Geodetic position;
 };
 
 // The flight condition at a state (frames, air-relative velocity, air data). Computes

@@ -31,8 +31,17 @@ Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m) {
   return ecef_to_geodetic(p_ecef_m, unused);
 }
 
-Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertical) {
-  // Vermeille (2002), eqs. (1)-(10) in its notation.
+namespace {
+
+// Vermeille (2002), eqs. (1)-(10) in its notation, up to the angles: the height, and the
+// local vertical's sines and cosines.
+struct VermeilleSolution {
+  double alt_m = 0.0;
+  double d = 0.0;
+  double dz = 0.0;
+};
+
+VermeilleSolution vermeille(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertical) {
   constexpr double a2 = wgs84::a * wgs84::a;
   constexpr double e4 = wgs84::e2 * wgs84::e2;
   const double x = p_ecef_m.x();
@@ -50,19 +59,31 @@ Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertic
   const double v = std::sqrt(u * u + e4 * q);
   const double w = wgs84::e2 * (u + v - q) / (2.0 * v);
   const double k = std::sqrt(u + v + w * w) - w;
-  const double d = k * rho / (k + wgs84::e2);
-  const double dz = std::sqrt(d * d + z * z);  // no overflow for any point near the Earth
-
-  Geodetic out;
-  // 2 atan2(z, d + sqrt(d^2 + z^2)) is the half-angle form: exact at the poles (d = 0).
-  out.lat_rad = 2.0 * std::atan2(z, d + dz);
-  out.lon_rad = std::atan2(y, x);
-  out.alt_m = (k + wgs84::e2 - 1.0) / k * dz;
-  vertical.sin_lat = z / dz;
-  vertical.cos_lat = d / dz;
+  VermeilleSolution out;
+  out.d = k * rho / (k + wgs84::e2);
+  out.dz = std::sqrt(out.d * out.d + z * z);  // no overflow for any point near the Earth
+  out.alt_m = (k + wgs84::e2 - 1.0) / k * out.dz;
+  vertical.sin_lat = z / out.dz;
+  vertical.cos_lat = out.d / out.dz;
   vertical.sin_lon = rho > 0.0 ? y / rho : 0.0;
   vertical.cos_lon = rho > 0.0 ? x / rho : 1.0;
   return out;
+}
+
+}  // namespace
+
+Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertical) {
+  const VermeilleSolution v = vermeille(p_ecef_m, vertical);
+  Geodetic out;
+  // 2 atan2(z, d + sqrt(d^2 + z^2)) is the half-angle form: exact at the poles (d = 0).
+  out.lat_rad = 2.0 * std::atan2(p_ecef_m.z(), v.d + v.dz);
+  out.lon_rad = std::atan2(p_ecef_m.y(), p_ecef_m.x());
+  out.alt_m = v.alt_m;
+  return out;
+}
+
+double ecef_to_height_m(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertical) {
+  return vermeille(p_ecef_m, vertical).alt_m;
 }
 
 }  // namespace aw::aircraft

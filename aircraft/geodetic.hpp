@@ -36,6 +36,9 @@ Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m);
 // gives without trigonometry (lat = atan2(z, d), lon = atan2(y, x) in Vermeille's terms;
 // on the polar axis, lon = 0).
 Geodetic ecef_to_geodetic(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertical);
+// Its height and local vertical alone, without the two arc tangents the angles cost
+// (what the equations of motion need at every right-hand side).
+double ecef_to_height_m(const Eigen::Vector3d& p_ecef_m, LocalVertical& vertical);
 
 // Radii of curvature of the ellipsoid at a latitude: meridian (north-south) and prime
 // vertical (east-west), m (TR8350.2 eqs. 4-15, 4-16).

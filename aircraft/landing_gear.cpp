@@ -33,7 +33,7 @@ double contact_height_m(const GearParams& p, const ContactPoint& c, const Flight
 
 double contact_root_m(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
                       const Eigen::Vector3d& cg_m, double rolled_distance_m) {
-  const double h_flat = fc.height_agl_m - (fc.r_nb * (c.position_m - cg_m)).z();
+  const double h_flat = fc.height_agl_m - fc.r_nb.row(2).dot(c.position_m - cg_m);
   if (h_flat >= 2.0 * p.runway.roughness_amplitude_m) return h_flat;
   return h_flat - runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
 }
@@ -53,7 +53,7 @@ GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const Con
     const Eigen::Vector3d r_b = c.position_m - cg_m;
     // contact_height_m in two parts: a point above the runway's highest bump is clear of
     // it whatever the roughness there, which then need not be evaluated.
-    const double h_flat = fc.height_agl_m - (fc.r_nb * r_b).z();
+    const double h_flat = fc.height_agl_m - fc.r_nb.row(2).dot(r_b);
     if (h_flat >= p.runway.roughness_amplitude_m) continue;
     const double h = h_flat - runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
     if (h >= 0.0) continue;

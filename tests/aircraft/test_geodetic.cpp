@@ -7,6 +7,7 @@
 #include "aircraft/wgs84.hpp"
 
 using aw::aircraft::ecef_to_geodetic;
+using aw::aircraft::ecef_to_height_m;
 using aw::aircraft::Geodetic;
 using aw::aircraft::geodetic_to_ecef;
 using aw::aircraft::LocalVertical;
@@ -55,6 +56,7 @@ TEST_CASE("geodetic -> ECEF -> geodetic round trip is below 1 mm everywhere") {
 }
 
 TEST_CASE("the inverse's sines and cosines are those of the point's latitude and longitude") {
+  // Both inverses: with the angles (ecef_to_geodetic) and without (ecef_to_height_m).
   const double heights[] = {-11000.0, 0.0, 2000.0, 1000e3};
   for (int i = -90; i <= 90; i += 5) {
     for (int j = -180; j < 180; j += 15) {
@@ -63,6 +65,14 @@ TEST_CASE("the inverse's sines and cosines are those of the point's latitude and
         LocalVertical v;
         const Geodetic out = ecef_to_geodetic(geodetic_to_ecef(in), v);
         CHECK(out.alt_m == doctest::Approx(ecef_to_geodetic(geodetic_to_ecef(in)).alt_m));
+        // The height-only inverse the equations of motion use: the same height to 1 mm of
+        // the input, the same vertical.
+        LocalVertical w;
+        CHECK(std::abs(ecef_to_height_m(geodetic_to_ecef(in), w) - h) < 1e-3);
+        CHECK(w.sin_lat == v.sin_lat);
+        CHECK(w.cos_lat == v.cos_lat);
+        CHECK(w.sin_lon == v.sin_lon);
+        CHECK(w.cos_lon == v.cos_lon);
         CHECK(v.sin_lat == doctest::Approx(std::sin(in.lat_rad)).epsilon(1e-12));
         CHECK(v.cos_lat == doctest::Approx(std::cos(in.lat_rad)).epsilon(1e-12));
         CHECK(std::hypot(v.sin_lat, v.cos_lat) == doctest::Approx(1.0).epsilon(1e-15));
