@@ -104,6 +104,17 @@ bool all_finite(std::span<const double> x) {
 
 }  // namespace
 
+bool state_error_weights(std::span<const double> x, double rtol, double atol, std::span<double> w) {
+  constexpr double resolution = 16.0 * std::numeric_limits<double>::epsilon();
+  bool valid = true;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double scale = std::abs(x[i]);
+    w[i] = i < 3 ? 1.0 / std::max(atol, resolution * scale) : 1.0 / (rtol * scale + atol);
+    valid = valid && std::isfinite(scale) && w[i] > 0.0 && std::isfinite(w[i]);
+  }
+  return valid;
+}
+
 // The C callbacks: unpack, call the pure function, pack. An exception becomes a fatal
 // return (-1) with its message kept for advance_to; a non-finite derivative becomes a
 // recoverable one (+1), so CVODE retries with a smaller step.
@@ -183,6 +194,14 @@ struct Simulation::Callbacks {
     return 0;
   }
 
+  static int error_weights(N_Vector y, N_Vector ewt, void* user) {
+    const auto* sim = static_cast<const Simulation*>(user);
+    return state_error_weights(span_of(y), sim->params_.integrator.rtol,
+                               sim->params_.integrator.atol, span_of(ewt))
+               ? 0
+               : -1;
+  }
+
   static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
     auto* sim = static_cast<Simulation*>(user);
     try {
@@ -217,6 +236,12 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
       controls_(controls),
       n_model_(forces_ != nullptr ? forces_->state_size() : 0),
       context_(make_context()) {
+  const IntegratorParams& tol = params_.integrator;
+  if (!(std::isfinite(tol.rtol) && tol.rtol >= 0.0 && std::isfinite(tol.atol) && tol.atol > 0.0)) {
+    throw std::invalid_argument(
+        "Simulation: the integrator's rtol must be finite and >= 0, "
+        "its atol finite and > 0");
+  }
   env_.wind_ned_mps = environment.wind_ned_mps;
   env_.ground_elevation_m = environment.ground_elevation_m;
   env_.flat_origin = {initial.position.lat_rad, initial.position.lon_rad, 0.0};
@@ -251,8 +276,7 @@ CvodeMemory Simulation::make_integrator(bool adams) {
       check_ptr(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context_.get()), "CVodeCreate"));
   void* mem = cvode.get();
   check(CVodeInit(mem, &Callbacks::rhs, 0.0, y_.get()), "CVodeInit");
-  check(CVodeSStolerances(mem, params_.integrator.rtol, params_.integrator.atol),
-        "CVodeSStolerances");
+  check(CVodeWFtolerances(mem, &Callbacks::error_weights), "CVodeWFtolerances");
   check(CVodeSetUserData(mem, this), "CVodeSetUserData");
   check(CVodeSetErrHandlerFn(mem, &Callbacks::error_handler, this), "CVodeSetErrHandlerFn");
   check(CVodeSetMaxNumSteps(mem, 1000000), "CVodeSetMaxNumSteps");

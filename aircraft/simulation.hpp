@@ -29,15 +29,15 @@
 // 1e-9):
 //  - Adams interpolates past derivatives, and a jump in them escapes its error test:
 //    without a restart the velocity is wrong by 8e-6 relative. Adams restarts
-//    (CVodeReInit) at every change; with the restarts the error is 1e-15 in velocity and
-//    1.1e-8 in position.
+//    (CVodeReInit) at every change; with the restarts the error is 6e-16 in velocity and
+//    1.5e-9 in position.
 //  - BDF interpolates past states, which stay continuous; its error test sees the kink
 //    and shortens the step. It needs no restart as long as no step ran past the frame's
 //    end with the old inputs (CVODE's normal mode steps beyond the output time and
 //    interpolates back): while the inputs keep changing, each frame's end is a stop time
 //    (CVodeSetStopTime), and only the first frame of a change restarts. Relative errors
-//    without the restarts: 2e-15 in velocity, 4.0e-8 in position; with them 2e-15 and
-//    3.8e-8.
+//    3.4e-9 in velocity, 1.5e-9 in position: its history spans the jumps between frames,
+//    and the steps its error test accepts after them err by a few times the tolerance.
 // A root of a force model's event function where the force jumps (a wheel touching down)
 // restarts it too; one where the model says it does not (ForceModel::
 // continuous_at_rising_root: the wheel leaving the ground, its force already zero) takes
@@ -127,6 +127,17 @@ enum class ControlHold {
   step,    // held from the interval's start: a step at each change
   linear,  // from the last interval's values at its start to these at its end
 };
+
+// The error weights CVODE's tests use, for a state vector laid out as pack_state does
+// (the model's states after): 1 / (rtol |x_i| + atol), but for the CG's position, whose
+// three components are held to an absolute tolerance, max(atol, 16 eps |x_i|) (the floor:
+// what a double resolves there, 2.3e-8 m at the Earth's radius). Relative to the Earth's
+// centre (or to the flat origin) rtol would allow an ECEF component 64 m of local error at
+// 1e-5, which the error test then never sees: a trimmed SportStar cruise at its file's
+// tolerances ended 300 s 2.1 m off the same flight at 1e-10, and 0.6 mm with these
+// weights, in as many steps (test_flight). Returns false, as CVODE's own rule does, where
+// a weight is not positive and finite (atol 0 at a zero state, a non-finite state).
+bool state_error_weights(std::span<const double> x, double rtol, double atol, std::span<double> w);
 
 class Simulation {
  public:

@@ -1,6 +1,6 @@
 // The data files flown by the equations of motion: the C172P standing on its brakes, its
-// take-off roll, a symmetric aircraft that never leaves its plane of symmetry, and a
-// glide whose ratio is the polar's.
+// take-off roll, a symmetric aircraft that never leaves its plane of symmetry, a glide
+// whose ratio is the polar's, and a cruise whose track converges at the file's tolerances.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 
 #include "aircraft/airframe.hpp"
 #include "aircraft/simulation.hpp"
+#include "aircraft/trim.hpp"
 #include "common/units.hpp"
 
 using namespace aw::aircraft;
@@ -239,4 +240,36 @@ TEST_CASE("the C172P touches down at 1 m/s sink without a numerical bounce") {
   CHECK(highest_after_contact < touching_height(af.params()) + 0.05);
   CHECK(std::abs(sim.state().v_ned_mps.z()) < 0.05);
   CHECK(stats.steps < 20000);
+}
+
+TEST_CASE("a cruise at the SportStar's tolerances tracks the converged one to a centimetre") {
+  // Trimmed at 50 m/s, 1500 m, then a small elevator step: a phugoid for 300 s, at the
+  // file's rtol 1e-5 / atol 1e-4 and at 1e-10. The position is held to atol in metres
+  // (state_error_weights): a tolerance relative to the ECEF coordinates (the Earth's
+  // radius) let it drift 2.1 m, in 12524 steps.
+  Eigen::Vector3d end_m[2];
+  long steps[2] = {0, 0};
+  for (int run = 0; run < 2; ++run) {
+    Aircraft a = load("sportstar");
+    if (run == 1) a.params.integrator.rtol = a.params.integrator.atol = 1e-10;
+    TrimTarget target;
+    target.airspeed_mps = 50.0;
+    target.altitude_m = 1500.0;
+    target.lat_rad = 49.15 * units::deg;
+    target.lon_rad = 16.69 * units::deg;
+    target.heading_rad = 57.0 * units::deg;
+    const TrimResult trimmed = trim(a, target);
+    REQUIRE(trimmed.converged);
+    Simulation sim(a.params, a.forces, trimmed.initial, {}, trimmed.controls);
+    sim.set_state(0.0, trimmed.state, trimmed.model_x);
+    ControlInputs u = trimmed.controls;
+    u.elevator -= 0.01;
+    for (int k = 1; k <= 300 * 40; ++k) sim.advance_to(k * frame_s, u);
+    REQUIRE_FALSE(sim.ground_impact());
+    end_m[run] = sim.rigid_body_state().position_m;
+    steps[run] = sim.stats().steps;
+  }
+  CAPTURE(steps[1]);
+  CHECK((end_m[0] - end_m[1]).norm() < 0.01);  // 0.6 mm measured
+  CHECK(steps[0] < 12600);                     // no dearer: 12229 measured
 }

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aircraft/earth_frames.hpp"
@@ -357,12 +359,16 @@ RampFlight fly_ramp(IntegrationMethod method, ControlHold hold) {
 
 TEST_CASE("a control ramp held per frame follows the exact solution") {
   // Held per frame, the ramp is a staircase whose acceleration is constant over each
-  // frame, which both methods integrate exactly.
+  // frame. Adams, restarted at every change, integrates it to the rounding. BDF's history
+  // spans the jumps between frames (six error-test failures a frame), and the steps its
+  // error test accepts after them keep an error of a few times the tolerance (1e-9) in
+  // CVODE's weighted RMS norm: 3.4e-9 relative in velocity, measured.
   for (const IntegrationMethod method : {IntegrationMethod::adams, IntegrationMethod::bdf}) {
     CAPTURE(static_cast<int>(method));
     const RampFlight f = fly_ramp(method, ControlHold::step);
-    CHECK(f.end.v_b_mps.x() == doctest::Approx(f.v_exact_mps).epsilon(1e-12));
-    CHECK(f.end.position_m.x() == doctest::Approx(f.x_exact_m).epsilon(1e-7));
+    const double v_tolerance = method == IntegrationMethod::adams ? 1e-12 : 1e-8;
+    CHECK(f.end.v_b_mps.x() == doctest::Approx(f.v_exact_mps).epsilon(v_tolerance));
+    CHECK(f.end.position_m.x() == doctest::Approx(f.x_exact_m).epsilon(1e-8));
     CHECK(f.throttle_mid_frame_60 == doctest::Approx(20.0 / 80.0));
     // Adams restarts at each of the ramp's 80 changes; BDF only at the first, after a
     // frame that overshot; neither while the throttle is held.
@@ -894,4 +900,47 @@ TEST_CASE("BDF starts each restart with the Jacobian it last computed, while tha
   sim.set_environment({});
   CHECK(sim.stats().jacobian_evaluations == before_restarts.jacobian_evaluations);
   CHECK(sim.stats().steps == before_restarts.steps);
+}
+
+TEST_CASE("the error weights hold the position to an absolute tolerance, the rest relative") {
+  // An ECEF position (the Earth's radius), a velocity, a quaternion, a body rate, and a
+  // model state: rtol 1e-5, atol 1e-4.
+  std::vector<double> x(rigid_body_state_size + 1, 0.0);
+  x[0] = wgs84::a;
+  x[1] = -2.0e6;
+  x[2] = 0.0;
+  x[3] = 30.0;
+  x[6] = 1.0;
+  x[10] = 0.1;
+  x[13] = 250.0;
+  std::vector<double> w(x.size());
+  REQUIRE(state_error_weights(x, 1e-5, 1e-4, w));
+  CHECK(w[0] == doctest::Approx(1e4));  // 1e-4 m, not 1e-5 of 6378 km
+  CHECK(w[1] == doctest::Approx(1e4));
+  CHECK(w[2] == doctest::Approx(1e4));
+  CHECK(w[3] == doctest::Approx(1.0 / (30e-5 + 1e-4)));
+  CHECK(w[6] == doctest::Approx(1.0 / (1e-5 + 1e-4)));
+  CHECK(w[13] == doctest::Approx(1.0 / (250e-5 + 1e-4)));
+  // Below what a double resolves at the Earth's radius, the floor: 16 eps |x|.
+  REQUIRE(state_error_weights(x, 1e-12, 1e-12, w));
+  CHECK(w[0] == doctest::Approx(1.0 / (16.0 * std::numeric_limits<double>::epsilon() * wgs84::a)));
+  CHECK(w[2] == doctest::Approx(1e12));  // a zero coordinate keeps atol
+  // No weight that is not positive and finite, as CVODE's own rule: atol 0 at a zero
+  // state, a NaN.
+  CHECK_FALSE(state_error_weights(x, 1e-5, 0.0, w));
+  x[4] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(state_error_weights(x, 1e-5, 1e-4, w));
+  x[4] = 0.0;
+  x[1] = std::numeric_limits<double>::infinity();
+  CHECK_FALSE(state_error_weights(x, 1e-5, 1e-4, w));
+}
+
+TEST_CASE("a simulation refuses tolerances CVODE cannot work to") {
+  for (const auto& [rtol, atol] : {std::pair{-1e-6, 1e-6}, std::pair{1e-6, 0.0},
+                                   std::pair{std::numeric_limits<double>::quiet_NaN(), 1e-6}}) {
+    AircraftParams p = body(EarthModel::flat, asymmetric);
+    p.integrator.rtol = rtol;
+    p.integrator.atol = atol;
+    CHECK_THROWS_AS(Simulation(p, nullptr, at_height(1000.0)), std::invalid_argument);
+  }
 }

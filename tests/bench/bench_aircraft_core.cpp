@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <random>
+#include <span>
 #include <string>
 
 #include "aircraft/aircraft_params.hpp"
@@ -126,6 +127,12 @@ int bare_rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user) {
   return 0;
 }
 
+int weights_1e8(N_Vector y, N_Vector ewt, void* /*user*/) {
+  const std::span<const double> x(N_VGetArrayPointer(y), static_cast<std::size_t>(N_VGetLength(y)));
+  const std::span<double> w(N_VGetArrayPointer(ewt), x.size());
+  return state_error_weights(x, 1e-8, 1e-8, w) ? 0 : -1;
+}
+
 void BM_CvodeAlone_TumblingBody(benchmark::State& bench) {
   const AircraftParams params = load("rigid-body-flat.yaml");
   const InitialCondition ic = tumbling();
@@ -153,7 +160,8 @@ void BM_CvodeAlone_TumblingBody(benchmark::State& bench) {
     for (int i = 0; i < 13; ++i) x[i] = init[i];
     CvodeMemory cvode(check_ptr(CVodeCreate(CV_ADAMS, context.get()), "CVodeCreate"));
     check(CVodeInit(cvode.get(), bare_rhs, 0.0, y.get()), "CVodeInit");
-    check(CVodeSStolerances(cvode.get(), 1e-8, 1e-8), "CVodeSStolerances");
+    // The error weights Simulation uses (state_error_weights), at 1e-8.
+    check(CVodeWFtolerances(cvode.get(), weights_1e8), "CVodeWFtolerances");
     check(CVodeSetUserData(cvode.get(), &body), "CVodeSetUserData");
     check(CVodeSetMaxOrd(cvode.get(), static_cast<int>(bench.range(0))), "CVodeSetMaxOrd");
     SunNonlinearSolver nls(
