@@ -134,8 +134,8 @@ enum class ControlHold {
 // what a double resolves there, 2.3e-8 m at the Earth's radius). Relative to the Earth's
 // centre (or to the flat origin) rtol would allow an ECEF component 64 m of local error at
 // 1e-5, which the error test then never sees: a trimmed SportStar cruise at its file's
-// tolerances ended 300 s 2.1 m off the same flight at 1e-10, and 0.6 mm with these
-// weights, in as many steps (test_flight). Returns false, as CVODE's own rule does, where
+// tolerances ended 300 s 2.2 m off the same flight at 1e-10, and 3.5 mm with these
+// weights, in 8 % fewer steps (test_flight). Returns false, as CVODE's own rule does, where
 // a weight is not positive and finite (atol 0 at a zero state, a non-finite state).
 bool state_error_weights(std::span<const double> x, double rtol, double atol, std::span<double> w);
 

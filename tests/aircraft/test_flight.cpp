@@ -246,7 +246,7 @@ TEST_CASE("a cruise at the SportStar's tolerances tracks the converged one to a 
   // Trimmed at 50 m/s, 1500 m, then a small elevator step: a phugoid for 300 s, at the
   // file's rtol 1e-5 / atol 1e-4 and at 1e-10. The position is held to atol in metres
   // (state_error_weights): a tolerance relative to the ECEF coordinates (the Earth's
-  // radius) let it drift 2.1 m, in 12524 steps.
+  // radius) let it drift 2.2 m, in 12566 steps.
   Eigen::Vector3d end_m[2];
   long steps[2] = {0, 0};
   for (int run = 0; run < 2; ++run) {
@@ -270,6 +270,6 @@ TEST_CASE("a cruise at the SportStar's tolerances tracks the converged one to a 
     steps[run] = sim.stats().steps;
   }
   CAPTURE(steps[1]);
-  CHECK((end_m[0] - end_m[1]).norm() < 0.01);  // 0.6 mm measured
-  CHECK(steps[0] < 12600);                     // no dearer: 12229 measured
+  CHECK((end_m[0] - end_m[1]).norm() < 0.01);  // 3.5 mm measured
+  CHECK(steps[0] < 12000);                     // 11585 measured
 }
