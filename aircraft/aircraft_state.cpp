@@ -22,14 +22,11 @@ AircraftState aircraft_state(const AircraftParams& params, const ForceModel* for
     large.assign(model_x.size(), 0.0);
     model_xdot = large;
   }
-  const MotionEvaluation e =
-      evaluate_motion(params, forces, env, t_s, state, model_x, controls, model_xdot);
   AircraftState s;
-  // The derivative's flight condition, or for a bare body one of its own; the latitude and
-  // longitude, which the derivative does not need, apart.
+  const MotionEvaluation e =
+      evaluate_motion(params, forces, env, t_s, state, model_x, controls, model_xdot, &s.position);
   const FlightCondition c =
       forces != nullptr ? e.condition : flight_condition(params, env, t_s, state, true, s.position);
-  if (forces != nullptr) s.position = geodetic_position(params, env, state);
 
   s.t_s = t_s;
   if (params.earth.model == EarthModel::flat) {

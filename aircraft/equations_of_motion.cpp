@@ -84,11 +84,12 @@ FlightCondition flight_condition(const AircraftParams& params, const Environment
 MotionEvaluation evaluate_motion(const AircraftParams& params, const ForceModel* forces,
                                  const Environment& env, double t_s, const RigidBodyState& state,
                                  std::span<const double> model_x, const ControlInputs& controls,
-                                 std::span<double> model_xdot) {
+                                 std::span<double> model_xdot, Geodetic* position) {
   MotionEvaluation e;
   if (forces != nullptr) {
     // The force model needs the whole flight condition (local frame, air data).
-    const Kinematics k = kinematics(params, env, state);
+    const Kinematics k = kinematics(params, env, state, position != nullptr);
+    if (position != nullptr) *position = k.position;
     e.r_eb = k.r_eb;
     e.condition = condition_from(params, env, t_s, state, k, true);
     e.wrench = forces->evaluate(e.condition, controls, model_x, model_xdot);

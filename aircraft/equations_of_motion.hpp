@@ -54,11 +54,13 @@ double height_above_ground_m(const AircraftParams& params, const Environment& en
                              const RigidBodyState& state);
 
 // The derivative of the rigid-body state and, through model_xdot, of the force model's
-// own states. forces may be null (no forces: a rigid body in vacuum).
+// own states. forces may be null (no forces: a rigid body in vacuum). With forces, a
+// non-null position receives the CG's geodetic position from the same inverse (for the
+// outputs: its latitude and longitude cost two arc tangents the derivative does not need).
 MotionEvaluation evaluate_motion(const AircraftParams& params, const ForceModel* forces,
                                  const Environment& env, double t_s, const RigidBodyState& state,
                                  std::span<const double> model_x, const ControlInputs& controls,
-                                 std::span<double> model_xdot);
+                                 std::span<double> model_xdot, Geodetic* position = nullptr);
 
 // The same on the integrator's full vector (13 rigid-body numbers, then the model's):
 // x and xdot have rigid_body_state_size + forces->state_size() items.

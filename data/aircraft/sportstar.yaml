@@ -69,8 +69,9 @@ mass:
 # Tolerances for motion cueing: a step may err by 1e-5 of a state plus 1e-4 absolute (the
 # position by 1e-4 m alone), e.g. 3e-4 m/s at 30 m/s and 1e-4 rad/s (0.006 deg/s) of body
 # rate, against the 3 deg/s of the rotation-perception threshold
-# (data/washout/classical.yaml) and the millimetres the platform resolves. Against 1e-6 they save a quarter of the take-off's steps and half the
-# landing's (bench_simulator: 1901 against 2650, 3062 against 5265).
+# (data/washout/classical.yaml) and the millimetres the platform resolves. Against 1e-6
+# they save a quarter of the take-off's steps and half the landing's (bench_simulator:
+# 1901 against 2650, 3062 against 5265).
 integrator: {method: auto, rtol: 1.0e-5, atol: 1.0e-4}
 pilot_head_m: [-0.30, -0.30, -0.75]   # left seat, about at the CG, 0.75 m above it
 reference:
