@@ -68,6 +68,12 @@ constexpr double jacobian_reuse_age_s = 1.0;
 // for a fresh Jacobian (Simulation::refresh_jacobian).
 constexpr long bdf_setup_steps = 20;
 
+// The least growth of the step CVODE takes (its eta_max_fx; default 1.5: a step is kept
+// until its error test allows half as long again). Where each frame ends on a step, the
+// frame's rest is split into equal steps (Simulation::integrate_to), and a step that may
+// grow only by half at a time stays on the even split below the size it could take.
+constexpr double least_step_growth = 1.01;
+
 // IntegrationMethod::automatic: how far above the root-watch band (event_guard_m) the CG
 // must be before Adams takes over from BDF.
 constexpr double adams_clearance_m = 10.0;
@@ -280,6 +286,7 @@ CvodeMemory Simulation::make_integrator(bool adams) {
   check(CVodeSetUserData(mem, this), "CVodeSetUserData");
   check(CVodeSetErrHandlerFn(mem, &Callbacks::error_handler, this), "CVodeSetErrHandlerFn");
   check(CVodeSetMaxNumSteps(mem, 1000000), "CVodeSetMaxNumSteps");
+  check(CVodeSetEtaFixedStepBounds(mem, 0.0, least_step_growth), "CVodeSetEtaFixedStepBounds");
   if (adams) {
     check(CVodeSetMaxOrd(mem, adams_max_order), "CVodeSetMaxOrd");
     nonlinear_solver_ = SunNonlinearSolver(
@@ -425,6 +432,18 @@ void Simulation::copy_out_of_solver() {
   body_ = unpack_state(span_of(y_.get()).first(rigid_body_state_size));
 }
 
+double even_stop_s(double t_s, double end_s, double step_s) {
+  const double rest = end_s - t_s;
+  // A step that ends a rounding error short of end_s lands on it (CVODE's stop test allows
+  // 100 eps (|t| + |h|)): it is not split in two. That is the common case: a frame's last
+  // step, cut by CVODE to land on its end, is the next frame's length give or take the
+  // rounding of t.
+  const double rounding =
+      10.0 * std::numeric_limits<double>::epsilon() * (std::abs(end_s) + step_s);
+  if (!(step_s > 0.0) || !(rest > step_s + rounding)) return end_s;
+  return t_s + rest / std::ceil(rest / step_s);
+}
+
 double event_guard_m(double speed_mps, double dt_s) {
   const double v = std::isfinite(speed_mps) ? std::abs(speed_mps) : 0.0;
   const double dt = std::isfinite(dt_s) ? std::max(dt_s, 0.0) : 0.0;
@@ -462,11 +481,31 @@ bool Simulation::solver_is_past(double t_s) const {
   return t_solver > t_s;
 }
 
+double Simulation::next_stop_s(double t_s) const {
+  void* mem = cvode_.get();
+  long steps = 0;
+  double h = 0.0;
+  double t_solver = t_;
+  check(CVodeGetNumSteps(mem, &steps), "CVodeGetNumSteps");
+  check(CVodeGetCurrentStep(mem, &h), "CVodeGetCurrentStep");
+  check(CVodeGetCurrentTime(mem, &t_solver), "CVodeGetCurrentTime");
+  // Before the first step (after a restart) CVODE has no step size of its own yet; past t_
+  // (a root inside its last step) a stop before its time is not allowed.
+  if (steps == 0 || t_solver != t_) return t_s;
+  return even_stop_s(t_, t_s, h);
+}
+
 bool Simulation::integrate_to(double t_s) {
   while (t_ < t_s) {
     double t_reached = t_;
     model_error_.clear();
-    const int rc = CVode(cvode_.get(), t_s, y_.get(), &t_reached, CV_NORMAL);
+    // Ending on a step at t_s: CVODE alone cuts the last step of the frame short to land
+    // on it, as short as the rest happens to be, and the next steps grow back from that
+    // size by at most a few times each (its error test). Instead the rest is split into
+    // equal steps no longer than CVODE's own, one stop each.
+    const double t_out = stop_at_end_ ? next_stop_s(t_s) : t_s;
+    if (stop_at_end_) check(CVodeSetStopTime(cvode_.get(), t_out), "CVodeSetStopTime");
+    const int rc = CVode(cvode_.get(), t_out, y_.get(), &t_reached, CV_NORMAL);
     if (rc < 0) {
       const std::string why = model_error_;
       check(rc, ("CVode (t = " + std::to_string(t_reached) + " s" +
@@ -475,7 +514,10 @@ bool Simulation::integrate_to(double t_s) {
     }
     t_ = t_reached;
     copy_out_of_solver();
-    if (rc != CV_ROOT_RETURN) break;
+    if (rc != CV_ROOT_RETURN) {
+      if (t_out < t_s) continue;
+      break;
+    }
     ++root_returns_;
     check(CVodeGetRootInfo(cvode_.get(), roots_found_.data()), "CVodeGetRootInfo");
     if (roots_found_[0] < 0) {  // CG height above ground crossing zero downwards
@@ -599,8 +641,8 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls, ControlHo
   // turbulence); ending this frame on a step lets the next one start without a restart.
   // Under a linear hold every frame ends on a step, for both methods: no step straddles the
   // kink at the frame's end, and BDF never needs a restart for a change.
-  const bool stop_at_end = holding_linearly_ || (!adams_ && inputs_change);
-  check(CVodeSetStopTime(cvode_.get(), stop_at_end ? t_s : t_s + no_stop_s), "CVodeSetStopTime");
+  stop_at_end_ = holding_linearly_ || (!adams_ && inputs_change);
+  if (!stop_at_end_) check(CVodeSetStopTime(cvode_.get(), t_s + no_stop_s), "CVodeSetStopTime");
 
   if (!integrate_to(t_s)) return;
   if (roots_watched_) return;
@@ -618,7 +660,6 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls, ControlHo
   t_ = t_start;
   copy_out_of_solver();
   watch_roots(true);  // restarts from the frame's start
-  check(CVodeSetStopTime(cvode_.get(), stop_at_end ? t_s : t_s + no_stop_s), "CVodeSetStopTime");
   integrate_to(t_s);
 }
 

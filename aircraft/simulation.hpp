@@ -56,6 +56,24 @@
 // take-off at 40 Hz and tolerances of 1e-6 (bench_simulator): 3064 steps and 346
 // error-test failures under the step hold, 2333 and 21 under the linear one.
 //
+// A frame that ends on a step: CVODE alone cuts the step that would pass the frame's end
+// to land on it, however short that leaves it, and the next frame starts from that short
+// step, which the error test lets grow only a few times a step (by (1 / 6 e)^(1/(q+1)),
+// 3.4 times at order 5 for an error e of 1e-4 of the tolerance). On the rough runway,
+// steps of 10 ms were followed by one of 0.4 ms and three more to grow back. Instead the
+// frame's rest is split into equal steps no longer than the one CVODE would take next
+// (even_stop_s), each a stop; and CVODE may lengthen a step by 1 % (least_step_growth),
+// where by default it keeps a step until it may grow by half, so that the steps of a
+// frame, once shortened by the split, track what the error test allows. Measured on the
+// simulator's scenarios at 40 Hz (bench_simulator, frame_profile): the vibrations' steps
+// 4263 -> 3463, right-hand sides 5810 -> 4444, Newton matrix setups 1277 -> 298 and
+// error-test failures 146 -> 60, frames of more than two steps or a Jacobian 787 -> 481;
+// the landing's setups 246 -> 131. The take-off, one step a frame on its ground roll,
+// then takes more Newton iterations (right-hand sides 1991 -> 2320): its steps err nearer
+// the tolerance (the next step CVODE would take is 1.0 to 1.3 frames long, not 2). Its
+// heading at 34 s is 0.025 deg and its height 0.011 m from the run at 1e-9 (0.018 deg and
+// 0.022 m before).
+//
 // Events: ground impact (CG height above ground crossing zero downwards) stops the
 // flight; a force model's roots land a step on their events. CVODE checks root functions
 // at every step, which costs an interpolation and a call per step, so they are watched only
@@ -114,6 +132,12 @@ struct IntegratorStats {
   long frames_repeated = 0;  // integrated again because an unwatched root changed sign
   long method_switches = 0;  // IntegrationMethod::automatic: Adams to BDF or back
 };
+
+// Where a step from t_s should end to reach end_s in equal steps no longer than step_s:
+// end_s itself if step_s reaches it (to within rounding), else t_s plus the rest divided
+// by the number of such steps it needs. Simulation::integrate_to takes frames that end on a
+// step this way, one stop a step, with CVODE's next step size.
+double even_stop_s(double t_s, double end_s, double step_s);
 
 // While the CG is less than this height above the ground at the start of an interval of
 // dt_s at speed_mps, the root functions are watched (see the header comment): twice the
@@ -208,8 +232,12 @@ class Simulation {
   // The root functions at (t_s, x): the CG's height above the ground, then the force
   // model's.
   void root_values(double t_s, std::span<const double> x, std::span<double> g) const;
-  // One CVODE integration to t_s; false if the flight ended in a ground impact.
+  // One CVODE integration to t_s; false if the flight ended in a ground impact. With
+  // stop_at_end_ the last step ends at t_s.
   bool integrate_to(double t_s);
+  // Ending on a step at t_s: where the next step should end, the rest to t_s split evenly
+  // into steps no longer than CVODE's next one.
+  double next_stop_s(double t_s) const;
   bool solver_is_past(double t_s) const;
 
   AircraftParams params_;
@@ -220,6 +248,7 @@ class Simulation {
   ControlInputs controls_;
   // A linear hold over [hold_start_s_, hold_end_s_]: the inputs at its start.
   bool holding_linearly_ = false;
+  bool stop_at_end_ = false;  // this frame ends on a step (advance_to)
   double hold_start_s_ = 0.0;
   double hold_end_s_ = 0.0;
   ControlInputs controls_from_;

@@ -592,10 +592,16 @@ struct DampedSpring {
     double c_;
   };
 
-  Simulation simulation(IntegrationMethod method) const {
+  // rtol 0: the body's own tolerances; else rtol and an atol ten times larger (the
+  // SportStar's 1e-5 and 1e-4).
+  Simulation simulation(IntegrationMethod method, double rtol = 0.0) const {
     AircraftParams p = body(EarthModel::flat, asymmetric);
     p.mass.mass_kg = m;
     p.integrator.method = method;
+    if (rtol > 0.0) {
+      p.integrator.rtol = rtol;
+      p.integrator.atol = 10.0 * rtol;
+    }
     return Simulation(p, std::make_shared<Force>(2.0 * zeta * omega * m), at_height(h_eq + y0));
   }
   // The closed form's error in the simulation's height at its time t_s.
@@ -619,6 +625,50 @@ TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped osc
       worst = std::max(worst, spring.error_m(sim, i * frame_s));
     }
     CHECK(worst < 1e-7);
+  }
+}
+
+TEST_CASE("a frame's rest is split into equal steps no longer than the one offered") {
+  // Worked by hand: 25 ms in steps of at most 10 ms is three of 8.33 ms.
+  CHECK(even_stop_s(0.0, 0.025, 0.010) == doctest::Approx(0.025 / 3.0).epsilon(1e-15));
+  CHECK(even_stop_s(1.0, 1.025, 0.0124) == doctest::Approx(1.0 + 0.025 / 3.0).epsilon(1e-15));
+  CHECK(even_stop_s(1.0, 1.025, 0.0125) == doctest::Approx(1.0125).epsilon(1e-15));  // two
+  // A step that reaches the end, or misses it by a rounding error only, ends there.
+  CHECK(even_stop_s(0.0, 0.025, 0.025) == 0.025);
+  CHECK(even_stop_s(0.0, 0.025, 0.030) == 0.025);
+  CHECK(even_stop_s(30.025, 30.05, 0.025) == 30.05);  // 30.05 - 30.025 is 0.025 + 2e-15
+  CHECK(even_stop_s(30.025, 30.05, 0.025 * (1.0 - 1e-6)) == doctest::Approx(30.0375));
+  // No step size (before CVODE's first) or a bad one: straight to the end.
+  CHECK(even_stop_s(0.0, 0.025, 0.0) == 0.025);
+  CHECK(even_stop_s(0.0, 0.025, std::numeric_limits<double>::quiet_NaN()) == 0.025);
+  // Over a sweep: never longer than offered, the rest a whole number of such steps, and no
+  // step shorter than half the one offered.
+  for (double h = 1e-4; h < 0.03; h *= 1.07) {
+    const double t = 12.3;
+    const double end = t + 0.025;
+    const double stop = even_stop_s(t, end, h);
+    const double step = stop - t;
+    const double steps = (end - t) / step;
+    CAPTURE(h);
+    CHECK(step <= h * (1.0 + 1e-9) + (end == stop ? 1e-12 : 0.0));
+    CHECK(std::abs(steps - std::round(steps)) < 1e-6);
+    CHECK(step >= std::min(0.5 * h, end - t) * (1.0 - 1e-9));
+  }
+}
+
+TEST_CASE("frames that end on a step, split evenly, keep the spring on its closed form") {
+  // Under a linear hold every frame ends on a step, and Simulation::integrate_to reaches it
+  // in equal steps (even_stop_s): at the tolerances of the body and at the SportStar's.
+  const DampedSpring spring;
+  for (const double tolerance : {0.0, 1e-5}) {
+    CAPTURE(tolerance);
+    Simulation sim = spring.simulation(IntegrationMethod::bdf, tolerance);
+    double worst = 0.0;
+    for (int i = 1; i <= 20; ++i) {
+      sim.advance_to(i * frame_s, {}, ControlHold::linear);
+      worst = std::max(worst, spring.error_m(sim, i * frame_s));
+    }
+    CHECK(worst < (tolerance == 0.0 ? 1e-7 : 1e-4));
   }
 }
 
