@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <limits>
 #include <optional>
@@ -62,6 +63,11 @@ constexpr long bdf_jacobian_steps = 1000;
 // long and pitched up at 11 deg/s instead of 6.7, and the rough runway's lift-offs turned
 // the heading by 0.4 deg (a kept Jacobian) or 0.24 deg (CVODE's own): off the same runs at
 // 1e-9 tolerances.
+// The last Jacobian taken with each set of wheels on the ground is kept too (KeptJacobian),
+// and at a lift-off or a touchdown the one of the new set, if this recent, serves in place
+// of a fresh one: it holds exactly the stiffness the model now has. On the rough runway's
+// lift-off, where the wheels leave and touch the bumps some twenty times, 8 of the
+// vibrations' 25 Jacobians.
 constexpr double jacobian_reuse_age_s = 1.0;
 
 // CVODE's own steps between Newton matrix setups (its MSBP), restored after a setup forced
@@ -163,8 +169,27 @@ struct Simulation::Callbacks {
     // CVODE's frequencies go back. Nothing may throw through CVODE: a failure is fatal.
     const bool refreshing = std::exchange(sim->refreshing_jacobian_, false);
     if (refreshing && sim->restore_setup_frequencies() != CV_SUCCESS) return -1;
-    const bool reuse =
-        std::exchange(sim->reuse_jacobian_, false) && sim->jacobian_.size() == j_data.size();
+    const bool restarting = std::exchange(sim->reuse_jacobian_, false);
+    std::uint64_t contacts = 0;
+    try {
+      contacts = sim->contact_set(t, span_of(y));
+    } catch (const std::exception& e) {
+      sim->model_error_ = e.what();
+      return -1;
+    }
+    // After a restart or a lift-off: the Jacobian last taken with the same wheels on the
+    // ground, if it is recent; else, after a restart, the last one taken.
+    if (restarting || refreshing) {
+      if (const KeptJacobian* kept = sim->kept_jacobian(contacts, t, j_data.size())) {
+        ++sim->jacobians_reused_;
+        std::copy(kept->data.begin(), kept->data.end(), j_data.begin());
+        sim->jacobian_.assign(kept->data.begin(), kept->data.end());
+        sim->jacobian_t_s_ = kept->t_s;
+        sim->jacobian_brakes_ = kept->brakes;
+        return 0;
+      }
+    }
+    const bool reuse = restarting && sim->jacobian_.size() == j_data.size();
     if (refreshing && !reuse) ++sim->jacobians_refreshed_;
     if (reuse) {
       ++sim->jacobians_reused_;
@@ -197,6 +222,7 @@ struct Simulation::Callbacks {
     sim->jacobian_t_s_ = t;
     const ControlInputs u = sim->controls_at(t);
     sim->jacobian_brakes_ = {u.brake_left, u.brake_right};
+    sim->keep_jacobian(contacts);
     return 0;
   }
 
@@ -266,6 +292,7 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
   roots_found_.assign(static_cast<std::size_t>(n_roots_), 0);
   roots_at_start_.assign(roots_found_.size(), 0.0);
   roots_at_end_.assign(roots_found_.size(), 0.0);
+  contact_roots_.assign(roots_found_.size(), 0.0);
   frame_start_y_.assign(static_cast<std::size_t>(n), 0.0);
   // Roots start unwatched; the first frame decides (watch_roots restarts when it starts).
   // The idle method's memory gets its roots when it takes over (use_method).
@@ -375,7 +402,7 @@ void Simulation::set_state(double t_s, const RigidBodyState& state,
   t_ = t_s;
   body_ = s;
   impacted_ = false;
-  jacobian_.clear();  // a new trajectory: no Jacobian of it yet
+  forget_jacobians();  // a new trajectory: no Jacobian of it yet
   restart();
 }
 
@@ -421,6 +448,58 @@ void Simulation::restart() {
   offer_kept_jacobian();
   roots_at_end_valid_ = false;
   ++reinits_;
+}
+
+std::uint64_t Simulation::contact_set(double t_s, std::span<const double> x) {
+  if (n_roots_ <= 1) return 0;
+  root_values(t_s, x, contact_roots_);
+  std::uint64_t set = 0;
+  for (std::size_t i = 1; i < contact_roots_.size() && i <= 64; ++i) {  // see keep_jacobian
+    if (contact_roots_[i] < 0.0) set |= std::uint64_t{1} << (i - 1);
+  }
+  return set;
+}
+
+const Simulation::KeptJacobian* Simulation::kept_jacobian(std::uint64_t contacts, double t_s,
+                                                          std::size_t size) const {
+  if (n_roots_ - 1 > 64) return nullptr;
+  const ControlInputs u = controls_at(t_s);
+  for (const KeptJacobian& k : kept_jacobians_) {
+    if (k.data.size() == size && k.contacts == contacts &&
+        std::abs(t_s - k.t_s) <= jacobian_reuse_age_s && !brakes_released(k.brakes, u)) {
+      return &k;
+    }
+  }
+  return nullptr;
+}
+
+void Simulation::keep_jacobian(std::uint64_t contacts) {
+  if (n_roots_ - 1 > 64) return;  // more contact points than contact_set tells apart
+  // One a set of wheels on the ground: that set's gives way, else an empty one, else the
+  // oldest.
+  const auto same = std::find_if(kept_jacobians_.begin(), kept_jacobians_.end(),
+                                 [&](const KeptJacobian& k) { return k.contacts == contacts; });
+  KeptJacobian* slot = &kept_jacobians_.front();
+  if (same != kept_jacobians_.end()) {
+    slot = &*same;
+  } else {
+    for (KeptJacobian& k : kept_jacobians_) {
+      if (k.data.empty()) {
+        slot = &k;
+        break;
+      }
+      if (k.t_s < slot->t_s) slot = &k;
+    }
+  }
+  slot->contacts = contacts;
+  slot->t_s = jacobian_t_s_;
+  slot->brakes = jacobian_brakes_;
+  slot->data.assign(jacobian_.begin(), jacobian_.end());
+}
+
+void Simulation::forget_jacobians() {
+  jacobian_.clear();
+  for (KeptJacobian& k : kept_jacobians_) k.data.clear();
 }
 
 void Simulation::offer_kept_jacobian() {
@@ -612,7 +691,7 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls, ControlHo
   // are (see jacobian_reuse_age_s): a restart with a fresh one.
   const bool released =
       !adams_ && !jacobian_.empty() && brakes_released(jacobian_brakes_, controls_);
-  if (released) jacobian_.clear();
+  if (released) forget_jacobians();
   if (released || (inputs_change && ((adams_ && !holding_linearly_) || solver_is_past(t_)))) {
     restart();
   }

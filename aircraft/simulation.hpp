@@ -85,6 +85,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -123,7 +124,7 @@ struct IntegratorStats {
   long steps = 0;
   long rhs_evaluations = 0;       // excluding those of difference-quotient Jacobians
   long jacobian_evaluations = 0;  // difference-quotient Jacobians computed (BDF)
-  long jacobians_reused = 0;      // restarts that began with the last Jacobian (BDF)
+  long jacobians_reused = 0;      // restarts and lift-offs that began with a kept Jacobian (BDF)
   long jacobian_refreshes = 0;    // fresh Jacobians taken without a restart (lift-offs)
   long linear_solver_setups = 0;  // Newton matrix factorisations (BDF)
   long error_test_failures = 0;
@@ -279,6 +280,23 @@ class Simulation {
   double jacobian_t_s_ = 0.0;
   // The brake commands (left, right) the last Jacobian was taken with (brakes_released).
   std::array<double, 2> jacobian_brakes_{};
+  // The last Jacobians taken, one a set of wheels on the ground (contact_set), with the
+  // time and brakes they were taken at: at a lift-off or a touchdown the one of the new
+  // set, if recent, is neither stiffer nor less stiff than the model.
+  struct KeptJacobian {
+    std::uint64_t contacts = 0;
+    double t_s = 0.0;
+    std::array<double, 2> brakes{};
+    std::vector<double> data;
+  };
+  std::array<KeptJacobian, 8> kept_jacobians_;
+  std::vector<double> contact_roots_;  // contact_set's root values
+  // The wheels on the ground at (t_s, x): bit i for the force model's root i at or below
+  // zero.
+  std::uint64_t contact_set(double t_s, std::span<const double> x);
+  const KeptJacobian* kept_jacobian(std::uint64_t contacts, double t_s, std::size_t size) const;
+  void keep_jacobian(std::uint64_t contacts);  // the one just taken (jacobian_)
+  void forget_jacobians();
   bool reuse_jacobian_ = false;       // the next Jacobian CVODE asks for is the kept one
   bool refreshing_jacobian_ = false;  // refresh_jacobian's frequencies are set
   long jacobians_refreshed_ = 0;

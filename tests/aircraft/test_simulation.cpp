@@ -865,10 +865,11 @@ struct Bouncer {
 
 TEST_CASE("BDF goes on through a lift-off, where nothing jumps, with a fresh Jacobian") {
   // At a touchdown the force jumps and BDF restarts; at a lift-off the force is already
-  // zero on both sides of the root and BDF keeps its history, but takes a fresh Jacobian:
-  // the one it has still holds the spring and damper. The heights keep to the exact ones
-  // within what the SportStar's tolerances leave over three bounces (2.6 mm, most of it
-  // from the contacts: 1.8 mm with a restart at every lift-off). What the fresh Jacobian
+  // zero on both sides of the root and BDF keeps its history, but takes a fresh Jacobian
+  // (or one taken off the spring before, if recent): the one it has still holds the
+  // spring and damper. The heights keep to the exact ones within what the SportStar's
+  // tolerances leave over three bounces (1.1 mm measured; 1.7 mm when each lift-off took a
+  // fresh Jacobian, 1.8 mm with a restart at every lift-off). What the fresh Jacobian
   // is for shows on the rough runway's lateral tyre forces: test_manoeuvres, the take-offs
   // at their 40 Hz.
   constexpr int frames = 60;  // 1.5 s
@@ -889,7 +890,14 @@ TEST_CASE("BDF goes on through a lift-off, where nothing jumps, with a fresh Jac
   const IntegratorStats end = sim.stats();
   CHECK(end.root_returns - start.root_returns == ref.touchdowns + ref.liftoffs);
   CHECK(end.reinits - start.reinits == ref.touchdowns);
-  CHECK(end.jacobian_refreshes - start.jacobian_refreshes == ref.liftoffs);
+  // Each event asks for one Jacobian: a touchdown's restart the one kept, a lift-off a
+  // fresh one or, if recent, the last one taken with the body off the spring (the second
+  // lift-off takes the first's).
+  const long refreshes = end.jacobian_refreshes - start.jacobian_refreshes;
+  CHECK(refreshes + (end.jacobians_reused - start.jacobians_reused) ==
+        ref.touchdowns + ref.liftoffs);
+  CHECK(refreshes >= 1);
+  CHECK(refreshes < ref.liftoffs);
   // One fresh Jacobian taken after each lift-off, and no more than one an event in all
   // (a touchdown begins with the one kept): CVODE's frequencies went back each time.
   CHECK(end.jacobian_evaluations - start.jacobian_evaluations >= ref.liftoffs);
