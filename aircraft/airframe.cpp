@@ -219,6 +219,19 @@ void Airframe::roots(const FlightCondition& condition, std::span<const double> x
   }
 }
 
+std::optional<std::uint64_t> Airframe::loaded_contacts(const FlightCondition& condition,
+                                                       std::span<const double> x) const {
+  if (!p_.gear) return std::uint64_t{0};
+  if (p_.gear->points.size() > 64) return std::nullopt;
+  std::uint64_t loaded = 0;
+  for (std::size_t i = 0; i < p_.gear->points.size(); ++i) {
+    const ContactLoad load =
+        contact_load(*p_.gear, p_.gear->points[i], condition, p_.cg_m, rolled_distance(x));
+    if (load.normal_n > 0.0) loaded |= std::uint64_t{1} << i;
+  }
+  return loaded;
+}
+
 bool Airframe::continuous_at_rising_root(std::size_t i, const FlightCondition& condition,
                                          std::span<const double> /*x*/) const {
   return p_.gear && i < p_.gear->points.size() &&

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -65,6 +66,8 @@ class Airframe final : public ForceModel {
              std::span<double> g) const override;
   bool continuous_at_rising_root(std::size_t i, const FlightCondition& condition,
                                  std::span<const double> x) const override;
+  std::optional<std::uint64_t> loaded_contacts(const FlightCondition& condition,
+                                               std::span<const double> x) const override;
 
   // evaluate() with every intermediate result.
   AirframeOutputs outputs(const FlightCondition& condition, const ControlInputs& controls,

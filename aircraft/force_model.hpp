@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <span>
 
 namespace aw::aircraft {
@@ -98,13 +100,23 @@ class ForceModel {
   // their defaults (the integrator evaluates roots at every step, and none needs them).
   // At a root the integrator restarts (the force may jump there), unless
   // continuous_at_rising_root says the force is continuous across root i rising through
-  // zero at this state: then BDF goes on with its history and takes a fresh Jacobian.
+  // zero at this state: then BDF goes on with its history and takes a fresh Jacobian (or
+  // the one kept for the contacts now loaded: loaded_contacts).
   virtual std::size_t root_count() const { return 0; }
   virtual void roots(const FlightCondition& /*condition*/, std::span<const double> /*x*/,
                      std::span<double> /*g*/) const {}
   virtual bool continuous_at_rising_root(std::size_t /*i*/, const FlightCondition& /*condition*/,
                                          std::span<const double> /*x*/) const {
     return false;
+  }
+  // The contacts that carry load at this condition, bit i for root i: those whose force
+  // and stiffness act (a wheel pressed into the runway whose damper does not pull its force
+  // to zero). With it the integrator keeps a Jacobian for each set of loaded contacts and
+  // takes the one of the set after a lift-off or a touchdown; without it (nullopt, the
+  // default, or more than 64 roots) it takes fresh ones. Same inputs as roots.
+  virtual std::optional<std::uint64_t> loaded_contacts(const FlightCondition& /*condition*/,
+                                                       std::span<const double> /*x*/) const {
+    return std::nullopt;
   }
 };
 

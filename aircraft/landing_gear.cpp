@@ -44,22 +44,32 @@ bool contact_leaves_smoothly(const ContactPoint& c, const FlightCondition& fc,
   return c.damping_nspm * v_n.z() <= 0.0;
 }
 
+ContactLoad contact_load(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
+                         const Eigen::Vector3d& cg_m, double rolled_distance_m) {
+  ContactLoad load;
+  load.r_b_m = c.position_m - cg_m;
+  // contact_height_m in two parts: a point above the runway's highest bump is clear of it
+  // whatever the roughness there, which then need not be evaluated.
+  const double h_flat = fc.height_agl_m - fc.r_nb.row(2).dot(load.r_b_m);
+  if (h_flat >= p.runway.roughness_amplitude_m) return load;
+  const double h = h_flat - runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
+  if (h >= 0.0) return load;
+  load.v_ned_mps = fc.v_ned_mps + fc.r_nb * fc.omega_b_radps.cross(load.r_b_m);
+  load.normal_n = std::max(0.0, c.spring_npm * (-h) + c.damping_nspm * load.v_ned_mps.z());
+  return load;
+}
+
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
                        const Eigen::Vector3d& cg_m, double rolled_distance_m) {
   GearOutput out;
   const double rudder = std::isfinite(u.rudder) ? std::clamp(u.rudder, -1.0, 1.0) : 0.0;
   const double tan_cornering = std::tan(p.cornering_slip_rad);
   for (const ContactPoint& c : p.points) {
-    const Eigen::Vector3d r_b = c.position_m - cg_m;
-    // contact_height_m in two parts: a point above the runway's highest bump is clear of
-    // it whatever the roughness there, which then need not be evaluated.
-    const double h_flat = fc.height_agl_m - fc.r_nb.row(2).dot(r_b);
-    if (h_flat >= p.runway.roughness_amplitude_m) continue;
-    const double h = h_flat - runway_roughness_m(p.runway, rolled_distance_m + c.position_m.x());
-    if (h >= 0.0) continue;
-    const Eigen::Vector3d v_n = fc.v_ned_mps + fc.r_nb * fc.omega_b_radps.cross(r_b);
-    const double normal = std::max(0.0, c.spring_npm * (-h) + c.damping_nspm * v_n.z());
+    const ContactLoad load = contact_load(p, c, fc, cg_m, rolled_distance_m);
+    const double normal = load.normal_n;
     if (normal == 0.0) continue;
+    const Eigen::Vector3d& r_b = load.r_b_m;
+    const Eigen::Vector3d& v_n = load.v_ned_mps;
     ++out.points_in_contact;
     // The wheel's heading in the runway plane. Steering turns the wheel the way the
     // rudder pedal does: positive rudder (trailing edge left) yaws left, so the wheel

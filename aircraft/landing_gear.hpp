@@ -86,6 +86,18 @@ double contact_root_m(const GearParams& p, const ContactPoint& c, const FlightCo
 bool contact_leaves_smoothly(const ContactPoint& c, const FlightCondition& fc,
                              const Eigen::Vector3d& cg_m);
 
+// A contact's normal force, max(0, k d + c v_down) while pressed in (compression d), with
+// the contact point's arm from the CG (body axes) and velocity (NED) it was taken from:
+// zero clear of the runway, and where the damper pulls the force to zero as the tyre
+// springs back.
+struct ContactLoad {
+  double normal_n = 0.0;
+  Eigen::Vector3d r_b_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_ned_mps = Eigen::Vector3d::Zero();
+};
+ContactLoad contact_load(const GearParams& p, const ContactPoint& c, const FlightCondition& fc,
+                         const Eigen::Vector3d& cg_m, double rolled_distance_m);
+
 GearOutput gear_wrench(const GearParams& p, const FlightCondition& fc, const ControlInputs& u,
                        const Eigen::Vector3d& cg_m, double rolled_distance_m);
 

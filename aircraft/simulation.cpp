@@ -63,11 +63,12 @@ constexpr long bdf_jacobian_steps = 1000;
 // long and pitched up at 11 deg/s instead of 6.7, and the rough runway's lift-offs turned
 // the heading by 0.4 deg (a kept Jacobian) or 0.24 deg (CVODE's own): off the same runs at
 // 1e-9 tolerances.
-// The last Jacobian taken with each set of wheels on the ground is kept too (KeptJacobian),
-// and at a lift-off or a touchdown the one of the new set, if this recent, serves in place
-// of a fresh one: it holds exactly the stiffness the model now has. On the rough runway's
-// lift-off, where the wheels leave and touch the bumps some twenty times, 8 of the
-// vibrations' 25 Jacobians.
+// The last Jacobian taken with each set of loaded contacts is kept too (KeptJacobian,
+// ForceModel::loaded_contacts), and at a lift-off or a touchdown the one of the set now
+// loaded, if this recent and taken with no brake released since, serves in place of a
+// fresh one: it has the contacts the model has, with their slopes of up to a second
+// before. On the rough runway's lift-off, where the wheels leave and touch the bumps some
+// twenty times, it saves 12 of the vibrations' 24 fresh Jacobians.
 constexpr double jacobian_reuse_age_s = 1.0;
 
 // CVODE's own steps between Newton matrix setups (its MSBP), restored after a setup forced
@@ -163,67 +164,15 @@ struct Simulation::Callbacks {
   static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user,
                       N_Vector f_perturbed, N_Vector weights, N_Vector /*tmp3*/) {
     auto* sim = static_cast<Simulation*>(user);
-    const auto n = static_cast<std::size_t>(N_VGetLength(y));
-    const std::span<double> j_data(SUNDenseMatrix_Data(jac), n * n);
-    // A fresh Jacobian asked for without a restart (refresh_jacobian): this is it, and
-    // CVODE's frequencies go back. Nothing may throw through CVODE: a failure is fatal.
-    const bool refreshing = std::exchange(sim->refreshing_jacobian_, false);
-    if (refreshing && sim->restore_setup_frequencies() != CV_SUCCESS) return -1;
-    const bool restarting = std::exchange(sim->reuse_jacobian_, false);
-    std::uint64_t contacts = 0;
+    // Nothing may throw through CVODE: a failure is fatal.
     try {
-      contacts = sim->contact_set(t, span_of(y));
+      return sim->jacobian_at(t, y, fy, jac, f_perturbed, weights);
     } catch (const std::exception& e) {
       sim->model_error_ = e.what();
-      return -1;
+    } catch (...) {
+      sim->model_error_ = "unknown exception in the Jacobian";
     }
-    // After a restart or a lift-off: the Jacobian last taken with the same wheels on the
-    // ground, if it is recent; else, after a restart, the last one taken.
-    if (restarting || refreshing) {
-      if (const KeptJacobian* kept = sim->kept_jacobian(contacts, t, j_data.size())) {
-        ++sim->jacobians_reused_;
-        std::copy(kept->data.begin(), kept->data.end(), j_data.begin());
-        sim->jacobian_.assign(kept->data.begin(), kept->data.end());
-        sim->jacobian_t_s_ = kept->t_s;
-        sim->jacobian_brakes_ = kept->brakes;
-        return 0;
-      }
-    }
-    const bool reuse = restarting && sim->jacobian_.size() == j_data.size();
-    if (refreshing && !reuse) ++sim->jacobians_refreshed_;
-    if (reuse) {
-      ++sim->jacobians_reused_;
-      std::copy(sim->jacobian_.begin(), sim->jacobian_.end(), j_data.begin());
-      return 0;
-    }
-    void* mem = sim->cvode_.get();
-    double h = 0.0;
-    if (CVodeGetErrWeights(mem, weights) < 0 || CVodeGetCurrentStep(mem, &h) < 0) return -1;
-    constexpr double roundoff = std::numeric_limits<double>::epsilon();
-    const double sqrt_roundoff = std::sqrt(roundoff);
-    const double f_norm = N_VWrmsNorm(fy, weights);
-    const double min_increment =
-        f_norm != 0.0 ? 1000.0 * std::abs(h) * roundoff * static_cast<double>(n) * f_norm : 1.0;
-    const std::span<double> x = span_of(y);
-    const std::span<const double> w = span_of(weights);
-    const std::span<const double> f0 = span_of(fy);
-    const std::span<const double> f1 = span_of(f_perturbed);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double x_k = x[k];
-      const double increment = std::max(sqrt_roundoff * std::abs(x_k), min_increment / w[k]);
-      x[k] = x_k + increment;
-      const int rc = rhs(t, y, f_perturbed, user);
-      x[k] = x_k;
-      if (rc != 0) return rc;
-      const double inverse = 1.0 / increment;
-      for (std::size_t i = 0; i < n; ++i) j_data[k * n + i] = (f1[i] - f0[i]) * inverse;
-    }
-    sim->jacobian_.assign(j_data.begin(), j_data.end());
-    sim->jacobian_t_s_ = t;
-    const ControlInputs u = sim->controls_at(t);
-    sim->jacobian_brakes_ = {u.brake_left, u.brake_right};
-    sim->keep_jacobian(contacts);
-    return 0;
+    return -1;
   }
 
   static int error_weights(N_Vector y, N_Vector ewt, void* user) {
@@ -292,7 +241,6 @@ Simulation::Simulation(AircraftParams params, std::shared_ptr<const ForceModel> 
   roots_found_.assign(static_cast<std::size_t>(n_roots_), 0);
   roots_at_start_.assign(roots_found_.size(), 0.0);
   roots_at_end_.assign(roots_found_.size(), 0.0);
-  contact_roots_.assign(roots_found_.size(), 0.0);
   frame_start_y_.assign(static_cast<std::size_t>(n), 0.0);
   // Roots start unwatched; the first frame decides (watch_roots restarts when it starts).
   // The idle method's memory gets its roots when it takes over (use_method).
@@ -450,22 +398,84 @@ void Simulation::restart() {
   ++reinits_;
 }
 
-std::uint64_t Simulation::contact_set(double t_s, std::span<const double> x) {
-  if (n_roots_ <= 1) return 0;
-  root_values(t_s, x, contact_roots_);
-  std::uint64_t set = 0;
-  for (std::size_t i = 1; i < contact_roots_.size() && i <= 64; ++i) {  // see keep_jacobian
-    if (contact_roots_[i] < 0.0) set |= std::uint64_t{1} << (i - 1);
+int Simulation::jacobian_at(double t_s, N_Vector y, N_Vector fy, SUNMatrix jac,
+                            N_Vector f_perturbed, N_Vector weights) {
+  const auto n = static_cast<std::size_t>(N_VGetLength(y));
+  const std::span<double> j_data(SUNDenseMatrix_Data(jac), n * n);
+  // A fresh Jacobian asked for without a restart (refresh_jacobian): this is it, and
+  // CVODE's frequencies go back.
+  const bool refreshing = std::exchange(refreshing_jacobian_, false);
+  if (refreshing && restore_setup_frequencies() != CV_SUCCESS) return -1;
+  const bool restarting = std::exchange(reuse_jacobian_, false);
+  const std::optional<std::uint64_t> contacts = contacts_loaded(t_s, span_of(y));
+  const auto take = [&](const std::vector<double>& kept) {
+    ++jacobians_reused_;
+    std::copy(kept.begin(), kept.end(), j_data.begin());
+  };
+  // After a restart or a lift-off: the Jacobian last taken with the same contacts loaded,
+  // if it is recent; else, after a restart, the last one taken, if recent.
+  if (restarting || refreshing) {
+    if (const KeptJacobian* kept = kept_jacobian(contacts, t_s, j_data.size())) {
+      take(kept->data);
+      jacobian_ = kept->data;
+      jacobian_t_s_ = kept->t_s;
+      jacobian_brakes_ = kept->brakes;
+      return 0;
+    }
   }
-  return set;
+  if (restarting && jacobian_.size() == j_data.size() &&
+      std::abs(t_s - jacobian_t_s_) <= jacobian_reuse_age_s) {
+    take(jacobian_);
+    return 0;
+  }
+  if (refreshing) ++jacobians_refreshed_;
+  // Forward differences, one column a state, with CVODE's own increments
+  // (cvLsDenseDQJac: sqrt(unit roundoff) relative, with a floor from the step size and
+  // the derivative's norm).
+  void* mem = cvode_.get();
+  double h = 0.0;
+  if (CVodeGetErrWeights(mem, weights) < 0 || CVodeGetCurrentStep(mem, &h) < 0) return -1;
+  constexpr double roundoff = std::numeric_limits<double>::epsilon();
+  const double sqrt_roundoff = std::sqrt(roundoff);
+  const double f_norm = N_VWrmsNorm(fy, weights);
+  const double min_increment =
+      f_norm != 0.0 ? 1000.0 * std::abs(h) * roundoff * static_cast<double>(n) * f_norm : 1.0;
+  const std::span<double> x = span_of(y);
+  const std::span<const double> w = span_of(weights);
+  const std::span<const double> f0 = span_of(fy);
+  const std::span<const double> f1 = span_of(f_perturbed);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x_k = x[k];
+    const double increment = std::max(sqrt_roundoff * std::abs(x_k), min_increment / w[k]);
+    x[k] = x_k + increment;
+    const int rc = Callbacks::rhs(t_s, y, f_perturbed, this);
+    x[k] = x_k;
+    if (rc != 0) return rc;
+    const double inverse = 1.0 / increment;
+    for (std::size_t i = 0; i < n; ++i) j_data[k * n + i] = (f1[i] - f0[i]) * inverse;
+  }
+  jacobian_.assign(j_data.begin(), j_data.end());
+  jacobian_t_s_ = t_s;
+  const ControlInputs u = controls_at(t_s);
+  jacobian_brakes_ = {u.brake_left, u.brake_right};
+  if (contacts) keep_jacobian(*contacts);
+  return 0;
 }
 
-const Simulation::KeptJacobian* Simulation::kept_jacobian(std::uint64_t contacts, double t_s,
-                                                          std::size_t size) const {
-  if (n_roots_ - 1 > 64) return nullptr;
+std::optional<std::uint64_t> Simulation::contacts_loaded(double t_s,
+                                                         std::span<const double> x) const {
+  if (forces_ == nullptr) return std::uint64_t{0};
+  const RigidBodyState body = unpack_state(x.first(rigid_body_state_size));
+  const FlightCondition c = flight_condition(params_, env_, t_s, body, false);
+  return forces_->loaded_contacts(c, x.subspan(rigid_body_state_size));
+}
+
+const Simulation::KeptJacobian* Simulation::kept_jacobian(std::optional<std::uint64_t> contacts,
+                                                          double t_s, std::size_t size) const {
+  if (!contacts) return nullptr;
   const ControlInputs u = controls_at(t_s);
   for (const KeptJacobian& k : kept_jacobians_) {
-    if (k.data.size() == size && k.contacts == contacts &&
+    if (k.data.size() == size && k.contacts == *contacts &&
         std::abs(t_s - k.t_s) <= jacobian_reuse_age_s && !brakes_released(k.brakes, u)) {
       return &k;
     }
@@ -474,7 +484,6 @@ const Simulation::KeptJacobian* Simulation::kept_jacobian(std::uint64_t contacts
 }
 
 void Simulation::keep_jacobian(std::uint64_t contacts) {
-  if (n_roots_ - 1 > 64) return;  // more contact points than contact_set tells apart
   // One a set of wheels on the ground: that set's gives way, else an empty one, else the
   // oldest.
   const auto same = std::find_if(kept_jacobians_.begin(), kept_jacobians_.end(),
@@ -503,8 +512,9 @@ void Simulation::forget_jacobians() {
 }
 
 void Simulation::offer_kept_jacobian() {
-  reuse_jacobian_ =
-      !adams_ && !jacobian_.empty() && std::abs(t_ - jacobian_t_s_) <= jacobian_reuse_age_s;
+  // The Jacobian function checks what it has: the one kept for the contacts loaded, else
+  // the last one, either if recent.
+  reuse_jacobian_ = !adams_;
 }
 
 void Simulation::copy_out_of_solver() {
@@ -513,14 +523,16 @@ void Simulation::copy_out_of_solver() {
 
 double even_stop_s(double t_s, double end_s, double step_s) {
   const double rest = end_s - t_s;
-  // A step that ends a rounding error short of end_s lands on it (CVODE's stop test allows
-  // 100 eps (|t| + |h|)): it is not split in two. That is the common case: a frame's last
-  // step, cut by CVODE to land on its end, is the next frame's length give or take the
-  // rounding of t.
+  // Steps that reach end_s to within a rounding error are taken to reach it (CVODE's stop
+  // test allows 100 eps (|t| + |h|)). So a step that ends a rounding error short of end_s
+  // lands on it, not in two halves: the common case, as a frame's last step, cut by CVODE
+  // to land on its end, is the next frame's length give or take the rounding of t. And a
+  // rest of k such steps is split into k, not k + 1: once a step is cut to an even split,
+  // CVODE keeps it while the error test allows less growth than least_step_growth.
   const double rounding =
       10.0 * std::numeric_limits<double>::epsilon() * (std::abs(end_s) + step_s);
   if (!(step_s > 0.0) || !(rest > step_s + rounding)) return end_s;
-  return t_s + rest / std::ceil(rest / step_s);
+  return t_s + rest / std::ceil(rest / (step_s + rounding));
 }
 
 double event_guard_m(double speed_mps, double dt_s) {
@@ -608,8 +620,9 @@ bool Simulation::integrate_to(double t_s) {
     // Where one rises (a wheel leaves the ground) the model says whether anything jumps
     // (continuous_at_rising_root): mostly not, as the damper took the tyre's force to
     // zero before the contact point left the runway; then BDF goes on with its history.
-    // Either way its Jacobian, and the kept one, still hold the lost stiffness (see
-    // jacobian_reuse_age_s): the kept one is dropped, and the next step takes a fresh one.
+    // Either way its Jacobian, and the last one kept, still hold the lost stiffness (see
+    // jacobian_reuse_age_s): that one is dropped, and the next step takes the one kept for
+    // the contacts now loaded, if recent, or a fresh one.
     // Adams restarts at every root (no Jacobian to refresh, and its history is no help).
     // (The CG's height rising through zero, with no contact root, restarts as well.)
     bool jumps = adams_;

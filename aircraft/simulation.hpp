@@ -41,7 +41,8 @@
 // A root of a force model's event function where the force jumps (a wheel touching down)
 // restarts it too; one where the model says it does not (ForceModel::
 // continuous_at_rising_root: the wheel leaving the ground, its force already zero) takes
-// a fresh BDF Jacobian at the next step instead.
+// a fresh BDF Jacobian at the next step instead, or the one kept for the contacts then
+// loaded (ForceModel::loaded_contacts), if recent.
 //
 // Under ControlHold::linear (what the simulator uses) the inputs instead move linearly
 // over each frame from the last frame's values to the new ones, so they are continuous
@@ -65,10 +66,10 @@
 // (even_stop_s), each a stop; and CVODE may lengthen a step by 1 % (least_step_growth),
 // where by default it keeps a step until it may grow by half, so that the steps of a
 // frame, once shortened by the split, track what the error test allows. Measured on the
-// simulator's scenarios at 40 Hz (bench_simulator, frame_profile): the vibrations' steps
-// 4263 -> 3463, right-hand sides 5810 -> 4444, Newton matrix setups 1277 -> 298 and
-// error-test failures 146 -> 60, frames of more than two steps or a Jacobian 787 -> 481;
-// the landing's setups 246 -> 131. The take-off, one step a frame on its ground roll,
+// simulator's scenarios at 40 Hz (frame_profile): the vibrations' steps 4263 -> 3182,
+// right-hand sides 5810 -> 4212, Newton matrix setups 1277 -> 245 and error-test failures
+// 146 -> 52, frames of more than two steps or a Jacobian 787 -> 295; the landing's steps
+// 1589 -> 1458 and setups 246 -> 119. The take-off, one step a frame on its ground roll,
 // then takes more Newton iterations (right-hand sides 1991 -> 2320): its steps err nearer
 // the tolerance (the next step CVODE would take is 1.0 to 1.3 frames long, not 2). Its
 // heading at 34 s is 0.025 deg and its height 0.011 m from the run at 1e-9 (0.018 deg and
@@ -87,6 +88,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -280,9 +282,10 @@ class Simulation {
   double jacobian_t_s_ = 0.0;
   // The brake commands (left, right) the last Jacobian was taken with (brakes_released).
   std::array<double, 2> jacobian_brakes_{};
-  // The last Jacobians taken, one a set of wheels on the ground (contact_set), with the
-  // time and brakes they were taken at: at a lift-off or a touchdown the one of the new
-  // set, if recent, is neither stiffer nor less stiff than the model.
+  // The last Jacobians taken, one a set of loaded contacts (contacts_loaded), with the time
+  // and brakes they were taken at: at a lift-off or a touchdown the one of the set now
+  // loaded, if recent, has the contacts the model has (its slopes are those of up to
+  // jacobian_reuse_age_s before: a few per cent, measured on the rough runway).
   struct KeptJacobian {
     std::uint64_t contacts = 0;
     double t_s = 0.0;
@@ -290,11 +293,14 @@ class Simulation {
     std::vector<double> data;
   };
   std::array<KeptJacobian, 8> kept_jacobians_;
-  std::vector<double> contact_roots_;  // contact_set's root values
-  // The wheels on the ground at (t_s, x): bit i for the force model's root i at or below
-  // zero.
-  std::uint64_t contact_set(double t_s, std::span<const double> x);
-  const KeptJacobian* kept_jacobian(std::uint64_t contacts, double t_s, std::size_t size) const;
+  // BDF's Jacobian at (t_s, y) into jac (see the callback).
+  int jacobian_at(double t_s, N_Vector y, N_Vector fy, SUNMatrix jac, N_Vector f_perturbed,
+                  N_Vector weights);
+  // The contacts loaded at (t_s, x) (ForceModel::loaded_contacts); nullopt if the force
+  // model does not say.
+  std::optional<std::uint64_t> contacts_loaded(double t_s, std::span<const double> x) const;
+  const KeptJacobian* kept_jacobian(std::optional<std::uint64_t> contacts, double t_s,
+                                    std::size_t size) const;
   void keep_jacobian(std::uint64_t contacts);  // the one just taken (jacobian_)
   void forget_jacobians();
   bool reuse_jacobian_ = false;       // the next Jacobian CVODE asks for is the kept one

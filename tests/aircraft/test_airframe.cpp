@@ -6,8 +6,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -201,4 +203,39 @@ TEST_CASE("the SportStar's alpha-dot filter tracks alpha in flight and freezes a
   x[filter] = -179.0 * units::deg;
   s.outputs(condition(20.0, 179.0), ControlInputs{}, x, xdot);
   CHECK(xdot[filter] == doctest::Approx(-2.0 * units::deg / tau));
+}
+
+TEST_CASE("the SportStar's loaded contacts: wheels pressed in, not a tyre springing back") {
+  // Level, its nose and main wheels 2 cm into the runway (the tail skid and the wing tips
+  // clear): each carries k d + c v_down, worked by hand from the file's springs and
+  // dampers. Rising at 0.1 m/s all three still push (nose 380 - 135 N, mains 980 - 352
+  // N); at 1 m/s their dampers pull the force to zero (380 - 1350, 980 - 3520 N) while
+  // they are still pressed in: their roots below zero, but no load and no stiffness.
+  const auto root =
+      aw::YamlMap::load_file(std::string(AW_SOURCE_DIR) + "/data/aircraft/sportstar.yaml");
+  const Airframe s(read_airframe_params(root, cg_of(root)));
+  const GearParams& gear = *s.params().gear;
+  REQUIRE(gear.points.size() == 6);
+  const Eigen::Vector3d cg = s.params().cg_m;
+  const double touch = (gear.points[1].position_m - cg).z();  // CG height at the mains' touch
+  std::vector<double> x(s.state_size());
+  s.initial_state(ControlInputs{}, x);
+  const auto at = [&](double h, double v_down) {
+    FlightCondition fc;
+    fc.altitude_m = fc.height_agl_m = h;
+    fc.v_ned_mps = Eigen::Vector3d(0.0, 0.0, v_down);
+    return fc;
+  };
+  std::vector<double> g(s.root_count());
+  for (const double v_down : {0.0, -0.1, -1.0}) {
+    CAPTURE(v_down);
+    const FlightCondition fc = at(touch - 0.02, v_down);
+    s.roots(fc, x, g);
+    CHECK(g[0] < 0.0);  // nose, left and right main pressed in
+    CHECK(g[1] < 0.0);
+    CHECK(g[2] < 0.0);
+    for (std::size_t i = 3; i < 6; ++i) CHECK(g[i] > 0.0);
+    CHECK(s.loaded_contacts(fc, x) == std::optional<std::uint64_t>(v_down > -0.5 ? 0b111 : 0));
+  }
+  CHECK(s.loaded_contacts(at(touch + 0.5, 0.0), x) == std::optional<std::uint64_t>(0));
 }

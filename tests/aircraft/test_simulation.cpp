@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -638,11 +640,30 @@ TEST_CASE("a frame's rest is split into equal steps no longer than the one offer
   CHECK(even_stop_s(0.0, 0.025, 0.030) == 0.025);
   CHECK(even_stop_s(30.025, 30.05, 0.025) == 30.05);  // 30.05 - 30.025 is 0.025 + 2e-15
   CHECK(even_stop_s(30.025, 30.05, 0.025 * (1.0 - 1e-6)) == doctest::Approx(30.0375));
+  // A rest of two steps, give or take the rounding of the frame's end: two, not three.
+  CHECK(even_stop_s(12.3, 12.3 + 0.025, 0.0125) == doctest::Approx(12.3125).epsilon(1e-15));
   // No step size (before CVODE's first) or a bad one: straight to the end.
   CHECK(even_stop_s(0.0, 0.025, 0.0) == 0.025);
   CHECK(even_stop_s(0.0, 0.025, std::numeric_limits<double>::quiet_NaN()) == 0.025);
   // Over a sweep: never longer than offered, the rest a whole number of such steps, and no
   // step shorter than half the one offered.
+  // A split fed back as the next step size, as CVODE keeps it: the same steps to the end.
+  for (const double h : {0.025 / 3.0, 0.025 / 7.0, 0.0049, 0.011}) {
+    CAPTURE(h);
+    const double t0 = 7.3;
+    const double end = t0 + 0.025;
+    double t = t0;
+    double step = h;
+    int steps = 0;
+    while (t < end && steps < 100) {
+      const double stop = even_stop_s(t, end, step);
+      step = stop - t;
+      t = stop;
+      ++steps;
+    }
+    CHECK(t == end);
+    CHECK(steps == static_cast<int>(std::ceil(0.025 / h - 1e-9)));
+  }
   for (double h = 1e-4; h < 0.03; h *= 1.07) {
     const double t = 12.3;
     const double end = t + 0.025;
@@ -812,6 +833,10 @@ struct Bouncer {
                std::span<double> g) const override {
       g[0] = f.height_agl_m - h0;
     }
+    std::optional<std::uint64_t> loaded_contacts(const FlightCondition& f,
+                                                 std::span<const double>) const override {
+      return normal(f.height_agl_m, -f.v_ned_mps.z()) > 0.0 ? 1 : 0;
+    }
     // Leaving the ground moving up, the damper has taken the force to zero already.
     bool continuous_at_rising_root(std::size_t, const FlightCondition& f,
                                    std::span<const double>) const override {
@@ -863,7 +888,8 @@ struct Bouncer {
 
 }  // namespace
 
-TEST_CASE("BDF goes on through a lift-off, where nothing jumps, with a fresh Jacobian") {
+TEST_CASE(
+    "BDF goes on through a lift-off, where nothing jumps, with a Jacobian of the contacts left") {
   // At a touchdown the force jumps and BDF restarts; at a lift-off the force is already
   // zero on both sides of the root and BDF keeps its history, but takes a fresh Jacobian
   // (or one taken off the spring before, if recent): the one it has still holds the
@@ -891,16 +917,16 @@ TEST_CASE("BDF goes on through a lift-off, where nothing jumps, with a fresh Jac
   CHECK(end.root_returns - start.root_returns == ref.touchdowns + ref.liftoffs);
   CHECK(end.reinits - start.reinits == ref.touchdowns);
   // Each event asks for one Jacobian: a touchdown's restart the one kept, a lift-off a
-  // fresh one or, if recent, the last one taken with the body off the spring (the second
-  // lift-off takes the first's).
+  // fresh one or, if recent, the last one taken with the spring unloaded (the second
+  // lift-off takes the first's: loaded_contacts).
   const long refreshes = end.jacobian_refreshes - start.jacobian_refreshes;
   CHECK(refreshes + (end.jacobians_reused - start.jacobians_reused) ==
         ref.touchdowns + ref.liftoffs);
   CHECK(refreshes >= 1);
   CHECK(refreshes < ref.liftoffs);
-  // One fresh Jacobian taken after each lift-off, and no more than one an event in all
-  // (a touchdown begins with the one kept): CVODE's frequencies went back each time.
-  CHECK(end.jacobian_evaluations - start.jacobian_evaluations >= ref.liftoffs);
+  // The fresh ones counted among the Jacobians computed, and no more than one an event in
+  // all: CVODE's frequencies went back each time.
+  CHECK(end.jacobian_evaluations - start.jacobian_evaluations >= refreshes);
   CHECK(end.jacobian_evaluations - start.jacobian_evaluations <= ref.touchdowns + ref.liftoffs);
   // Then at rest on the spring for a second: steps, and no Jacobian.
   for (int i = frames + 1; i <= frames + 40; ++i) sim.advance_to(i * frame_s, {});
