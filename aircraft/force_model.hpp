@@ -113,7 +113,8 @@ class ForceModel {
   // and stiffness act (a wheel pressed into the runway whose damper does not pull its force
   // to zero). With it the integrator keeps a Jacobian for each set of loaded contacts and
   // takes the one of the set after a lift-off or a touchdown; without it (nullopt, the
-  // default, or more than 64 roots) it takes fresh ones. Same inputs as roots.
+  // default, or more than 64 roots) it takes fresh ones after a lift-off, and after a
+  // restart the last one taken, if recent. Same inputs as roots.
   virtual std::optional<std::uint64_t> loaded_contacts(const FlightCondition& /*condition*/,
                                                        std::span<const double> /*x*/) const {
     return std::nullopt;

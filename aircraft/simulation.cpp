@@ -157,10 +157,8 @@ struct Simulation::Callbacks {
     return -1;
   }
 
-  // BDF's Jacobian of the right-hand side by forward differences, one column a state,
-  // with CVODE's own increments (cvLsDenseDQJac: sqrt(unit roundoff) relative, with a
-  // floor from the step size and the derivative's norm); or, first after a restart, the
-  // one kept from before it (offer_kept_jacobian).
+  // BDF's Jacobian of the right-hand side (Simulation::jacobian_at): by forward
+  // differences, or after a restart or a lift-off one kept from before it.
   static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user,
                       N_Vector f_perturbed, N_Vector weights, N_Vector /*tmp3*/) {
     auto* sim = static_cast<Simulation*>(user);
@@ -413,17 +411,23 @@ int Simulation::jacobian_at(double t_s, N_Vector y, N_Vector fy, SUNMatrix jac,
     std::copy(kept.begin(), kept.end(), j_data.begin());
   };
   // After a restart or a lift-off: the Jacobian last taken with the same contacts loaded,
-  // if it is recent; else, after a restart, the last one taken, if recent.
+  // if it is recent; else, after a restart, the last one taken, if recent and taken with
+  // no contact loaded that is not loaded now (one that a tyre's damper has unloaded since,
+  // still pressed in, would be stiffer than the model; one with fewer contacts is safe:
+  // Newton fails with it and CVODE takes a fresh one).
   if (restarting || refreshing) {
     if (const KeptJacobian* kept = kept_jacobian(contacts, t_s, j_data.size())) {
       take(kept->data);
       jacobian_ = kept->data;
       jacobian_t_s_ = kept->t_s;
       jacobian_brakes_ = kept->brakes;
+      jacobian_contacts_ = kept->contacts;
       return 0;
     }
   }
-  if (restarting && jacobian_.size() == j_data.size() &&
+  const bool no_contact_lost =
+      !contacts || !jacobian_contacts_ || (*jacobian_contacts_ & ~*contacts) == std::uint64_t{0};
+  if (restarting && no_contact_lost && jacobian_.size() == j_data.size() &&
       std::abs(t_s - jacobian_t_s_) <= jacobian_reuse_age_s) {
     take(jacobian_);
     return 0;
@@ -458,6 +462,7 @@ int Simulation::jacobian_at(double t_s, N_Vector y, N_Vector fy, SUNMatrix jac,
   jacobian_t_s_ = t_s;
   const ControlInputs u = controls_at(t_s);
   jacobian_brakes_ = {u.brake_left, u.brake_right};
+  jacobian_contacts_ = contacts;
   if (contacts) keep_jacobian(*contacts);
   return 0;
 }
@@ -484,7 +489,7 @@ const Simulation::KeptJacobian* Simulation::kept_jacobian(std::optional<std::uin
 }
 
 void Simulation::keep_jacobian(std::uint64_t contacts) {
-  // One a set of wheels on the ground: that set's gives way, else an empty one, else the
+  // One a set of loaded contacts: that set's gives way, else an empty one, else the
   // oldest.
   const auto same = std::find_if(kept_jacobians_.begin(), kept_jacobians_.end(),
                                  [&](const KeptJacobian& k) { return k.contacts == contacts; });
@@ -593,7 +598,7 @@ bool Simulation::integrate_to(double t_s) {
     // Ending on a step at t_s: CVODE alone cuts the last step of the frame short to land
     // on it, as short as the rest happens to be, and the next steps grow back from that
     // size by at most a few times each (its error test). Instead the rest is split into
-    // equal steps no longer than CVODE's own, one stop each.
+    // equal steps no longer than CVODE's own (to within rounding), one stop each.
     const double t_out = stop_at_end_ ? next_stop_s(t_s) : t_s;
     if (stop_at_end_) check(CVodeSetStopTime(cvode_.get(), t_out), "CVodeSetStopTime");
     const int rc = CVode(cvode_.get(), t_out, y_.get(), &t_reached, CV_NORMAL);

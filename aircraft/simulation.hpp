@@ -63,17 +63,18 @@
 // 3.4 times at order 5 for an error e of 1e-4 of the tolerance). On the rough runway,
 // steps of 10 ms were followed by one of 0.4 ms and three more to grow back. Instead the
 // frame's rest is split into equal steps no longer than the one CVODE would take next
+// (to within rounding)
 // (even_stop_s), each a stop; and CVODE may lengthen a step by 1 % (least_step_growth),
 // where by default it keeps a step until it may grow by half, so that the steps of a
 // frame, once shortened by the split, track what the error test allows. Measured on the
 // simulator's scenarios at 40 Hz (frame_profile): the vibrations' steps 4263 -> 3182,
 // right-hand sides 5810 -> 4212, Newton matrix setups 1277 -> 245 and error-test failures
-// 146 -> 52, frames of more than two steps or a Jacobian 787 -> 295; the landing's steps
-// 1589 -> 1458 and setups 246 -> 119. The take-off, one step a frame on its ground roll,
-// then takes more Newton iterations (right-hand sides 1991 -> 2320): its steps err nearer
-// the tolerance (the next step CVODE would take is 1.0 to 1.3 frames long, not 2). Its
-// heading at 34 s is 0.025 deg and its height 0.011 m from the run at 1e-9 (0.018 deg and
-// 0.022 m before).
+// 146 -> 52, frames of more than two steps or a Jacobian 787 -> 295 (without the Jacobians
+// kept per set of loaded contacts; with them 3193 steps, 236 setups, 300 frames); the
+// landing's steps 1589 -> 1458 and setups 246 -> 119. The take-off, one step a frame on its ground
+// roll, then takes more Newton iterations (right-hand sides 1991 -> 2320): its steps err nearer the
+// tolerance (the next step CVODE would take is 1.0 to 1.3 frames long, not 2). Its heading at 34 s
+// is 0.025 deg and its height 0.011 m from the run at 1e-9 (0.018 deg and 0.022 m before).
 //
 // Events: ground impact (CG height above ground crossing zero downwards) stops the
 // flight; a force model's roots land a step on their events. CVODE checks root functions
@@ -136,8 +137,8 @@ struct IntegratorStats {
   long method_switches = 0;  // IntegrationMethod::automatic: Adams to BDF or back
 };
 
-// Where a step from t_s should end to reach end_s in equal steps no longer than step_s:
-// end_s itself if step_s reaches it (to within rounding), else t_s plus the rest divided
+// Where a step from t_s should end to reach end_s in equal steps no longer than step_s
+// (to within rounding): end_s itself if step_s reaches it, else t_s plus the rest divided
 // by the number of such steps it needs. Simulation::integrate_to takes frames that end on a
 // step this way, one stop a step, with CVODE's next step size.
 double even_stop_s(double t_s, double end_s, double step_s);
@@ -218,7 +219,8 @@ class Simulation {
   void end_jacobian_refresh();
   // CVODE's Jacobian and setup frequencies put back to this class's; CVODE's return code.
   int restore_setup_frequencies() noexcept;
-  // Whether the Jacobian CVODE asks for first after a restart may be the kept one.
+  // After a restart: the Jacobian CVODE asks for first is looked for among the kept ones
+  // (jacobian_at).
   void offer_kept_jacobian();
   // A CVODE memory for Adams (fixed point) or BDF (dense Newton), with its solvers.
   CvodeMemory make_integrator(bool adams);
@@ -239,7 +241,7 @@ class Simulation {
   // stop_at_end_ the last step ends at t_s.
   bool integrate_to(double t_s);
   // Ending on a step at t_s: where the next step should end, the rest to t_s split evenly
-  // into steps no longer than CVODE's next one.
+  // into steps no longer than CVODE's next one (to within rounding).
   double next_stop_s(double t_s) const;
   bool solver_is_past(double t_s) const;
 
@@ -282,6 +284,8 @@ class Simulation {
   double jacobian_t_s_ = 0.0;
   // The brake commands (left, right) the last Jacobian was taken with (brakes_released).
   std::array<double, 2> jacobian_brakes_{};
+  // The contacts loaded when it was taken (contacts_loaded), if the force model says.
+  std::optional<std::uint64_t> jacobian_contacts_;
   // The last Jacobians taken, one a set of loaded contacts (contacts_loaded), with the time
   // and brakes they were taken at: at a lift-off or a touchdown the one of the set now
   // loaded, if recent, has the contacts the model has (its slopes are those of up to
@@ -303,7 +307,7 @@ class Simulation {
                                     std::size_t size) const;
   void keep_jacobian(std::uint64_t contacts);  // the one just taken (jacobian_)
   void forget_jacobians();
-  bool reuse_jacobian_ = false;       // the next Jacobian CVODE asks for is the kept one
+  bool reuse_jacobian_ = false;       // the next Jacobian CVODE asks for may be a kept one
   bool refreshing_jacobian_ = false;  // refresh_jacobian's frequencies are set
   long jacobians_refreshed_ = 0;
   long jacobians_reused_ = 0;

@@ -227,7 +227,9 @@ TEST_CASE("the SportStar's loaded contacts: wheels pressed in, not a tyre spring
     return fc;
   };
   std::vector<double> g(s.root_count());
-  for (const double v_down : {0.0, -0.1, -1.0}) {
+  // Rising at 0.28 m/s the nose still pushes (380 - 378 N), the mains no longer (980 -
+  // 985.6 N): a set of one.
+  for (const double v_down : {0.0, -0.1, -0.28, -1.0}) {
     CAPTURE(v_down);
     const FlightCondition fc = at(touch - 0.02, v_down);
     s.roots(fc, x, g);
@@ -235,7 +237,8 @@ TEST_CASE("the SportStar's loaded contacts: wheels pressed in, not a tyre spring
     CHECK(g[1] < 0.0);
     CHECK(g[2] < 0.0);
     for (std::size_t i = 3; i < 6; ++i) CHECK(g[i] > 0.0);
-    CHECK(s.loaded_contacts(fc, x) == std::optional<std::uint64_t>(v_down > -0.5 ? 0b111 : 0));
+    const std::uint64_t loaded = v_down > -0.2 ? 0b111 : v_down > -0.5 ? 0b001 : 0;
+    CHECK(s.loaded_contacts(fc, x) == std::optional<std::uint64_t>(loaded));
   }
   CHECK(s.loaded_contacts(at(touch + 0.5, 0.0), x) == std::optional<std::uint64_t>(0));
 }

@@ -477,6 +477,33 @@ TEST_CASE("a force model's root lands a step on its event and failures become er
   };
   Simulation nan(p, std::make_shared<NotANumber>(), at_height(1000.0));
   CHECK_THROWS_WITH_AS(nan.advance_to(1.0, {}), doctest::Contains("CVode"), SundialsError);
+
+  // BDF's Jacobian asks the model which contacts are loaded: whatever that throws, even
+  // what is not an exception, comes back as an error, not through CVODE's C code.
+  class Unsure : public ForceModel {
+   public:
+    explicit Unsure(bool standard) : standard_(standard) {}
+    Wrench evaluate(const FlightCondition&, const ControlInputs&, std::span<const double>,
+                    std::span<double>) const override {
+      return {};
+    }
+    std::optional<std::uint64_t> loaded_contacts(const FlightCondition&,
+                                                 std::span<const double>) const override {
+      if (standard_) throw std::runtime_error("contact data out of range");
+      throw 42;
+    }
+
+   private:
+    bool standard_;
+  };
+  AircraftParams stiff = p;
+  stiff.integrator.method = IntegrationMethod::bdf;
+  Simulation unsure(stiff, std::make_shared<Unsure>(true), at_height(1000.0));
+  CHECK_THROWS_WITH_AS(unsure.advance_to(1.0, {}), doctest::Contains("contact data out of range"),
+                       SundialsError);
+  Simulation odd(stiff, std::make_shared<Unsure>(false), at_height(1000.0));
+  CHECK_THROWS_WITH_AS(odd.advance_to(1.0, {}), doctest::Contains("unknown exception"),
+                       SundialsError);
 }
 
 TEST_CASE("a force model's own states are integrated with the body") {
@@ -630,7 +657,8 @@ TEST_CASE("a stiff spring-damper force: Adams and BDF both follow the damped osc
   }
 }
 
-TEST_CASE("a frame's rest is split into equal steps no longer than the one offered") {
+TEST_CASE(
+    "a frame's rest is split into equal steps no longer than the one offered, to within rounding") {
   // Worked by hand: 25 ms in steps of at most 10 ms is three of 8.33 ms.
   CHECK(even_stop_s(0.0, 0.025, 0.010) == doctest::Approx(0.025 / 3.0).epsilon(1e-15));
   CHECK(even_stop_s(1.0, 1.025, 0.0124) == doctest::Approx(1.0 + 0.025 / 3.0).epsilon(1e-15));
@@ -645,8 +673,6 @@ TEST_CASE("a frame's rest is split into equal steps no longer than the one offer
   // No step size (before CVODE's first) or a bad one: straight to the end.
   CHECK(even_stop_s(0.0, 0.025, 0.0) == 0.025);
   CHECK(even_stop_s(0.0, 0.025, std::numeric_limits<double>::quiet_NaN()) == 0.025);
-  // Over a sweep: never longer than offered, the rest a whole number of such steps, and no
-  // step shorter than half the one offered.
   // A split fed back as the next step size, as CVODE keeps it: the same steps to the end.
   for (const double h : {0.025 / 3.0, 0.025 / 7.0, 0.0049, 0.011}) {
     CAPTURE(h);
@@ -664,6 +690,8 @@ TEST_CASE("a frame's rest is split into equal steps no longer than the one offer
     CHECK(t == end);
     CHECK(steps == static_cast<int>(std::ceil(0.025 / h - 1e-9)));
   }
+  // Over a sweep: never longer than offered, the rest a whole number of such steps, and no
+  // step shorter than half the one offered.
   for (double h = 1e-4; h < 0.03; h *= 1.07) {
     const double t = 12.3;
     const double end = t + 0.025;
@@ -924,9 +952,9 @@ TEST_CASE(
         ref.touchdowns + ref.liftoffs);
   CHECK(refreshes >= 1);
   CHECK(refreshes < ref.liftoffs);
-  // The fresh ones counted among the Jacobians computed, and no more than one an event in
-  // all: CVODE's frequencies went back each time.
-  CHECK(end.jacobian_evaluations - start.jacobian_evaluations >= refreshes);
+  // Every touchdown's restart began with a kept one, and so did a lift-off; no more than
+  // one computed an event in all: CVODE's frequencies went back each time.
+  CHECK(end.jacobians_reused - start.jacobians_reused >= ref.touchdowns + 1);
   CHECK(end.jacobian_evaluations - start.jacobian_evaluations <= ref.touchdowns + ref.liftoffs);
   // Then at rest on the spring for a second: steps, and no Jacobian.
   for (int i = frames + 1; i <= frames + 40; ++i) sim.advance_to(i * frame_s, {});
