@@ -418,18 +418,16 @@ int Simulation::jacobian_at(double t_s, N_Vector y, N_Vector fy, SUNMatrix jac,
   if (restarting || refreshing) {
     if (const KeptJacobian* kept = kept_jacobian(contacts, t_s, j_data.size())) {
       take(kept->data);
-      jacobian_ = kept->data;
-      jacobian_t_s_ = kept->t_s;
-      jacobian_brakes_ = kept->brakes;
-      jacobian_contacts_ = kept->contacts;
+      last_jacobian_ = *kept;
       return 0;
     }
   }
+  const KeptJacobian& last = last_jacobian_;
   const bool no_contact_lost =
-      !contacts || !jacobian_contacts_ || (*jacobian_contacts_ & ~*contacts) == std::uint64_t{0};
-  if (restarting && no_contact_lost && jacobian_.size() == j_data.size() &&
-      std::abs(t_s - jacobian_t_s_) <= jacobian_reuse_age_s) {
-    take(jacobian_);
+      !contacts || !last.contacts || (*last.contacts & ~*contacts) == std::uint64_t{0};
+  if (restarting && no_contact_lost && last.data.size() == j_data.size() &&
+      std::abs(t_s - last.t_s) <= jacobian_reuse_age_s) {
+    take(last.data);
     return 0;
   }
   if (refreshing) ++jacobians_refreshed_;
@@ -458,12 +456,12 @@ int Simulation::jacobian_at(double t_s, N_Vector y, N_Vector fy, SUNMatrix jac,
     const double inverse = 1.0 / increment;
     for (std::size_t i = 0; i < n; ++i) j_data[k * n + i] = (f1[i] - f0[i]) * inverse;
   }
-  jacobian_.assign(j_data.begin(), j_data.end());
-  jacobian_t_s_ = t_s;
   const ControlInputs u = controls_at(t_s);
-  jacobian_brakes_ = {u.brake_left, u.brake_right};
-  jacobian_contacts_ = contacts;
-  if (contacts) keep_jacobian(*contacts);
+  last_jacobian_.data.assign(j_data.begin(), j_data.end());
+  last_jacobian_.t_s = t_s;
+  last_jacobian_.brakes = {u.brake_left, u.brake_right};
+  last_jacobian_.contacts = contacts;
+  if (contacts) keep_jacobian();
   return 0;
 }
 
@@ -480,7 +478,7 @@ const Simulation::KeptJacobian* Simulation::kept_jacobian(std::optional<std::uin
   if (!contacts) return nullptr;
   const ControlInputs u = controls_at(t_s);
   for (const KeptJacobian& k : kept_jacobians_) {
-    if (k.data.size() == size && k.contacts == *contacts &&
+    if (k.data.size() == size && k.contacts == contacts &&
         std::abs(t_s - k.t_s) <= jacobian_reuse_age_s && !brakes_released(k.brakes, u)) {
       return &k;
     }
@@ -488,7 +486,8 @@ const Simulation::KeptJacobian* Simulation::kept_jacobian(std::optional<std::uin
   return nullptr;
 }
 
-void Simulation::keep_jacobian(std::uint64_t contacts) {
+void Simulation::keep_jacobian() {
+  const std::optional<std::uint64_t>& contacts = last_jacobian_.contacts;
   // One a set of loaded contacts: that set's gives way, else an empty one, else the
   // oldest.
   const auto same = std::find_if(kept_jacobians_.begin(), kept_jacobians_.end(),
@@ -505,14 +504,11 @@ void Simulation::keep_jacobian(std::uint64_t contacts) {
       if (k.t_s < slot->t_s) slot = &k;
     }
   }
-  slot->contacts = contacts;
-  slot->t_s = jacobian_t_s_;
-  slot->brakes = jacobian_brakes_;
-  slot->data.assign(jacobian_.begin(), jacobian_.end());
+  *slot = last_jacobian_;
 }
 
 void Simulation::forget_jacobians() {
-  jacobian_.clear();
+  last_jacobian_.data.clear();
   for (KeptJacobian& k : kept_jacobians_) k.data.clear();
 }
 
@@ -643,7 +639,7 @@ bool Simulation::integrate_to(double t_s) {
     }
     jumps = jumps || !lifted;
     for (std::size_t i = 1; i < roots_found_.size(); ++i) {
-      if (roots_found_[i] > 0) jacobian_.clear();
+      if (roots_found_[i] > 0) last_jacobian_.data.clear();
     }
     if (jumps) {
       restart();
@@ -708,7 +704,7 @@ void Simulation::advance_to(double t_s, const ControlInputs& controls, ControlHo
   // BDF: brakes released since the last Jacobian leave it far stiffer than the tyres now
   // are (see jacobian_reuse_age_s): a restart with a fresh one.
   const bool released =
-      !adams_ && !jacobian_.empty() && brakes_released(jacobian_brakes_, controls_);
+      !adams_ && !last_jacobian_.data.empty() && brakes_released(last_jacobian_.brakes, controls_);
   if (released) forget_jacobians();
   if (released || (inputs_change && ((adams_ && !holding_linearly_) || solver_is_past(t_)))) {
     restart();

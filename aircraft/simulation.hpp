@@ -278,24 +278,21 @@ class Simulation {
   bool roots_at_end_valid_ = false;
   std::string model_error_;  // set by a callback that caught an exception
   std::vector<int> roots_found_;
-  // BDF's last difference-quotient Jacobian (column-major), kept for the next restart;
-  // empty when none was computed on the current state's trajectory.
-  std::vector<double> jacobian_;
-  double jacobian_t_s_ = 0.0;
-  // The brake commands (left, right) the last Jacobian was taken with (brakes_released).
-  std::array<double, 2> jacobian_brakes_{};
-  // The contacts loaded when it was taken (contacts_loaded), if the force model says.
-  std::optional<std::uint64_t> jacobian_contacts_;
-  // The last Jacobians taken, one a set of loaded contacts (contacts_loaded), with the time
-  // and brakes they were taken at: at a lift-off or a touchdown the one of the set now
-  // loaded, if recent, has the contacts the model has (its slopes are those of up to
-  // jacobian_reuse_age_s before: a few per cent, measured on the rough runway).
+  // A BDF Jacobian (column-major) with what it was taken at: the time, the brake commands
+  // (left, right; brakes_released) and the contacts loaded (contacts_loaded), if the force
+  // model says.
   struct KeptJacobian {
-    std::uint64_t contacts = 0;
+    std::optional<std::uint64_t> contacts;
     double t_s = 0.0;
     std::array<double, 2> brakes{};
     std::vector<double> data;
   };
+  // The last one computed, kept for the next restart; empty when none was computed on the
+  // current state's trajectory.
+  KeptJacobian last_jacobian_;
+  // The last ones taken, one a set of loaded contacts: at a lift-off or a touchdown the one
+  // of the set now loaded, if recent, has the contacts the model has (its slopes are those
+  // of up to jacobian_reuse_age_s before: a few per cent, measured on the rough runway).
   std::array<KeptJacobian, 8> kept_jacobians_;
   // BDF's Jacobian at (t_s, y) into jac (see the callback).
   int jacobian_at(double t_s, N_Vector y, N_Vector fy, SUNMatrix jac, N_Vector f_perturbed,
@@ -305,7 +302,7 @@ class Simulation {
   std::optional<std::uint64_t> contacts_loaded(double t_s, std::span<const double> x) const;
   const KeptJacobian* kept_jacobian(std::optional<std::uint64_t> contacts, double t_s,
                                     std::size_t size) const;
-  void keep_jacobian(std::uint64_t contacts);  // the one just taken (jacobian_)
+  void keep_jacobian();  // the one just computed (last_jacobian_), under its contacts
   void forget_jacobians();
   bool reuse_jacobian_ = false;       // the next Jacobian CVODE asks for may be a kept one
   bool refreshing_jacobian_ = false;  // refresh_jacobian's frequencies are set
